@@ -1,0 +1,347 @@
+package io.github.imusteadicam.core;
+
+import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.GyroCalibration;
+import io.github.imusteadicam.core.imu.GyroCalibrator;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.kinematics.HighPassRelaxation;
+import io.github.imusteadicam.core.kinematics.RelaxedOrientation;
+import io.github.imusteadicam.core.kinematics.SaccadeReset;
+import io.github.imusteadicam.core.warp.EventTiming;
+import io.github.imusteadicam.core.warp.EventWarper;
+import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.Rounding;
+import io.github.imusteadicam.core.warp.TransformSegment;
+import io.github.imusteadicam.core.warp.TransformTrack;
+import io.github.imusteadicam.core.warp.WarpModel;
+
+/**
+ * The one object the edges drive: feed it IMU samples, then warp batches of events in place or into
+ * output arrays; read its counts; reset it. Feed the IMU that covers a batch before warping the
+ * batch: an event later than the newest IMU sample is extrapolated (up to a limit), not interpolated.
+ *
+ * <p>Not thread-safe: one thread feeds and warps. Nothing is allocated per event or per IMU sample.
+ */
+public final class Stabilizer {
+    private static final int MODE_ROUNDED = 0;
+    private static final int MODE_SUBPIXEL = 1;
+
+    private StabilizerConfig config;
+    private CameraGeometry camera;
+    private WarpModel model;
+    private AxisMapping axes;
+    private final double[] biasDegPerS = new double[3];
+    private RelaxedOrientation orientation;
+    private TransformTrack track;
+    private final TransformSegment segment = new TransformSegment();
+    private final StabilizerStats stats = new StabilizerStats();
+
+    private boolean haveImu;
+    private long lastImuUs;
+    private double lastWx;
+    private double lastWy;
+    private double lastWz;
+    private final double[] rEnd = new double[3];
+    private final double[] rNow = new double[3];
+    private final double[] hEnd = new double[9];
+    private final double[] hNow = new double[9];
+    private final double[] scratch = new double[9];
+    private final double[] cameraRate = new double[3];
+
+    private GyroCalibrator calibrator;
+    private GyroCalibration lastCalibration;
+    private long resetsBefore;
+
+    public Stabilizer(StabilizerConfig config) {
+        configure(config);
+    }
+
+    /** Applies a new configuration (copied) and resets the transform. */
+    public void configure(StabilizerConfig newConfig) {
+        StabilizerConfig c = newConfig.copy();
+        this.config = c;
+        this.camera = c.camera();
+        this.model = c.warpModel();
+        this.axes = c.axisMapping();
+        double[] b = c.biasDegPerS();
+        System.arraycopy(b, 0, biasDegPerS, 0, 3);
+        if (orientation != null) {
+            resetsBefore += orientation.resetCount();
+        }
+        this.orientation = new RelaxedOrientation(c.integration(),
+                new HighPassRelaxation(c.tauPanTiltMs(), c.tauRollMs()), new SaccadeReset(c.resetLimitDeg()));
+        this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs());
+        reset();
+    }
+
+    /** A copy of the configuration in force. */
+    public StabilizerConfig config() {
+        return config.copy();
+    }
+
+    /** Back to the reference orientation; forgets the IMU history (not the calibration or the counts). */
+    public void reset() {
+        orientation.reset();
+        track.clear();
+        haveImu = false;
+    }
+
+    // ---- IMU ------------------------------------------------------------------------------------
+
+    /**
+     * Adds one gyro sample in the SOURCE's axes (deg/s); the configured axis mapping and bias turn it
+     * into a camera-frame rate. A sample whose timestamp is not newer than the last one used is
+     * ignored and counted (jAER re-delivers IMU packets).
+     *
+     * @return true when the sample was used
+     */
+    public boolean addImuSample(long timestampUs, double gyroXDegPerS, double gyroYDegPerS, double gyroZDegPerS) {
+        if (haveImu && timestampUs <= lastImuUs) {
+            stats.imuRepeated++;
+            return false;
+        }
+        axes.toCamera(gyroXDegPerS, gyroYDegPerS, gyroZDegPerS, cameraRate);
+        feedCalibration();
+        double wx = Math.toRadians(cameraRate[0] - biasDegPerS[0]);
+        double wy = Math.toRadians(cameraRate[1] - biasDegPerS[1]);
+        double wz = Math.toRadians(cameraRate[2] - biasDegPerS[2]);
+        long knotUs = timestampUs - config.imuDelayUs();
+        if (!haveImu) {
+            orientation.rotationVectorRad(rNow);
+            model.transformOf(rNow[0], rNow[1], rNow[2], camera, hNow, scratch);
+            track.append(knotUs, hNow, hNow);
+        } else {
+            long dtUs = timestampUs - lastImuUs;
+            boolean reset;
+            if (dtUs > config.maxImuGapUs()) {
+                stats.imuGaps++;
+                orientation.relaxOnly(dtUs, rEnd);
+                reset = false;
+            } else {
+                reset = orientation.advance(dtUs, lastWx, lastWy, lastWz, wx, wy, wz, rEnd);
+            }
+            model.transformOf(rEnd[0], rEnd[1], rEnd[2], camera, hEnd, scratch);
+            if (reset) {
+                orientation.rotationVectorRad(rNow);
+                model.transformOf(rNow[0], rNow[1], rNow[2], camera, hNow, scratch);
+                track.append(knotUs, hEnd, hNow);
+            } else {
+                track.append(knotUs, hEnd, hEnd);
+            }
+        }
+        haveImu = true;
+        lastImuUs = timestampUs;
+        lastWx = wx;
+        lastWy = wy;
+        lastWz = wz;
+        stats.imuUsed++;
+        return true;
+    }
+
+    /** Adds every sample of a batch (source axes). Returns how many were used. */
+    public int addImu(ImuBatch batch) {
+        int used = 0;
+        for (int i = 0; i < batch.size; i++) {
+            if (addImuSample(batch.timestampUs[i], batch.gyroXDegPerS[i], batch.gyroYDegPerS[i], batch.gyroZDegPerS[i])) {
+                used++;
+            }
+        }
+        return used;
+    }
+
+    private void feedCalibration() {
+        if (calibrator == null) {
+            return;
+        }
+        if (calibrator.add(cameraRate[0], cameraRate[1], cameraRate[2])) {
+            lastCalibration = calibrator.result();
+            calibrator = null;
+            if (lastCalibration.accepted()) {
+                double[] b = lastCalibration.biasDegPerS();
+                config.setBiasDegPerS(b[0], b[1], b[2]);
+                System.arraycopy(b, 0, biasDegPerS, 0, 3);
+                // The orientation so far was integrated with the old bias: start again from zero.
+                orientation.reset();
+            }
+        }
+    }
+
+    // ---- calibration ----------------------------------------------------------------------------
+
+    /** Starts a stillness-checked zero-rate capture over the next {@code samples} IMU samples. */
+    public void startCalibration(int samples) {
+        calibrator = new GyroCalibrator(samples);
+        lastCalibration = null;
+    }
+
+    public void cancelCalibration() {
+        calibrator = null;
+    }
+
+    /** True while a capture is running. */
+    public boolean isCalibrating() {
+        return calibrator != null;
+    }
+
+    /** Progress of the running capture, 0..1 (1 when none is running). */
+    public double calibrationProgress() {
+        return calibrator == null ? 1.0 : calibrator.progress();
+    }
+
+    /** The result of the last finished capture, or null. */
+    public GyroCalibration lastCalibration() {
+        return lastCalibration;
+    }
+
+    /** Sets the gyro bias by hand (camera axes, deg/s). */
+    public void setBiasDegPerS(double x, double y, double z) {
+        config.setBiasDegPerS(x, y, z);
+        biasDegPerS[0] = x;
+        biasDegPerS[1] = y;
+        biasDegPerS[2] = z;
+    }
+
+    public double[] biasDegPerS() {
+        return biasDegPerS.clone();
+    }
+
+    // ---- events ---------------------------------------------------------------------------------
+
+    /**
+     * Warps the batch in place: x and y become stabilized pixel coordinates; events off the array
+     * are dropped (the batch is compacted) or flagged, per the policy. Returns the new size.
+     */
+    public int warpInPlace(EventBatch batch) {
+        int n = batch.size;
+        int off = walk(batch, MODE_ROUNDED, batch.xPx, batch.yPx, batch.flags, null, null);
+        return finish(batch, n, off);
+    }
+
+    /** Warps {@code in} into {@code out} (cleared and grown as needed); {@code in} is not changed. */
+    public int warp(EventBatch in, EventBatch out) {
+        int n = in.size;
+        out.clear();
+        out.ensureCapacity(n);
+        System.arraycopy(in.timestampUs, 0, out.timestampUs, 0, n);
+        System.arraycopy(in.polarity, 0, out.polarity, 0, n);
+        out.size = n;
+        int off = walk(in, MODE_ROUNDED, out.xPx, out.yPx, out.flags, null, null);
+        return finish(out, n, off);
+    }
+
+    /**
+     * Writes the un-rounded stabilized position of every event of {@code in} into outXPx/outYPx
+     * (no policy, no counts): for metrics and drawing.
+     */
+    public void warpSubPixel(EventBatch in, float[] outXPx, float[] outYPx) {
+        walk(in, MODE_SUBPIXEL, null, null, null, outXPx, outYPx);
+    }
+
+    private int finish(EventBatch b, int n, int off) {
+        stats.eventsIn += n;
+        stats.offArray += off;
+        if (off > 0 && config.offArrayPolicy() == OffArrayPolicy.DROP) {
+            compact(b, n);
+        }
+        stats.eventsOut += b.size;
+        return b.size;
+    }
+
+    private static void compact(EventBatch b, int n) {
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            if (b.flags[i] == 0) {
+                b.timestampUs[k] = b.timestampUs[i];
+                b.xPx[k] = b.xPx[i];
+                b.yPx[k] = b.yPx[i];
+                b.polarity[k] = b.polarity[i];
+                b.flags[k] = 0;
+                k++;
+            }
+        }
+        b.size = k;
+    }
+
+    /** Splits the batch into runs that share one transform segment and warps each run. */
+    private int walk(EventBatch in, int mode, int[] outX, int[] outY, byte[] flags, float[] subX, float[] subY) {
+        final long[] ts = in.timestampUs;
+        final int n = in.size;
+        final boolean latest = config.timing() == EventTiming.LATEST_SAMPLE;
+        final boolean truncate = config.rounding() == Rounding.TRUNCATE;
+        final boolean affine = model == WarpModel.PAPER;
+        final int w = camera.widthPx();
+        final int h = camera.heightPx();
+        int off = 0;
+        int i = 0;
+        while (i < n) {
+            if (latest) {
+                track.locateNewest(segment);
+            } else {
+                track.locate(ts[i], segment);
+            }
+            final long s0 = segment.startUs;
+            final long s1 = segment.endUs;
+            int j = i + 1;
+            while (j < n && ts[j] >= s0 && ts[j] < s1) {
+                j++;
+            }
+            if (mode == MODE_SUBPIXEL) {
+                EventWarper.warpSubPixel(ts, in.xPx, in.yPx, i, j, segment, subX, subY);
+            } else {
+                count(segment.kind, j - i);
+                off += affine
+                        ? EventWarper.warpAffine(ts, in.xPx, in.yPx, i, j, segment, truncate, w, h, outX, outY, flags)
+                        : EventWarper.warpProjective(ts, in.xPx, in.yPx, i, j, segment, truncate, w, h, outX, outY, flags);
+            }
+            i = j;
+        }
+        return off;
+    }
+
+    private void count(TransformSegment.Kind kind, int n) {
+        switch (kind) {
+            case INTERPOLATED -> stats.interpolated += n;
+            case EXTRAPOLATED -> stats.extrapolated += n;
+            case HELD -> stats.held += n;
+            case IDENTITY -> stats.beforeImu += n;
+        }
+    }
+
+    // ---- state for edges ------------------------------------------------------------------------
+
+    /** True once an IMU sample has been used since the last reset. */
+    public boolean hasImu() {
+        return haveImu;
+    }
+
+    /** Event time up to which events are interpolated (the newest IMU sample, delay-corrected), us. */
+    public long interpolatedUntilUs() {
+        return track.isEmpty() ? Long.MIN_VALUE : track.newestUs();
+    }
+
+    /** Timestamp of the newest IMU sample used (as given, before delay correction), us. */
+    public long lastImuUs() {
+        return lastImuUs;
+    }
+
+    /** The relaxed orientation at the newest IMU sample, rotation vector (rad): x tilt, y pan, z roll. */
+    public void currentRotationVectorRad(double[] out) {
+        orientation.rotationVectorRad(out);
+    }
+
+    /** Maps a sensor point with the transform of the newest IMU sample (for drawing the transform). */
+    public void mapWithCurrentTransform(double xPx, double yPx, double[] out) {
+        track.mapWithNewest(xPx, yPx, out);
+    }
+
+    public CameraGeometry camera() {
+        return camera;
+    }
+
+    /** The running counts (live object; resets counted across reconfiguration). */
+    public StabilizerStats stats() {
+        stats.resets = resetsBefore + orientation.resetCount();
+        return stats;
+    }
+}

@@ -1,0 +1,223 @@
+package io.github.imusteadicam.core.warp;
+
+/**
+ * The recent history of the stabilizing transform: one knot per accepted IMU sample (at its
+ * delay-corrected time) in a ring buffer, each with the homography at the knot and, once the next
+ * knot exists, the interval's start homography and its change over the interval. Storing the
+ * interval's own end (before a saccade reset) keeps events just before a reset correct instead of
+ * interpolating towards zero.
+ */
+public final class TransformTrack {
+    private static final int S = 9;
+
+    private final int capacity;
+    private final long[] knotUs;
+    /** Homography at each knot, as it holds from the knot on (after any reset). */
+    private final float[] knotH;
+    /** Change of the homography over the interval that starts at each knot (valid once it closed). */
+    private final float[] intervalD;
+    /** Whether a reset fired at the knot that closes the interval starting here. */
+    private final boolean[] resetAtEnd;
+    private int newest = -1;
+    private int count;
+    private long maxExtrapolationUs;
+    private int cursor;
+
+    public TransformTrack(int capacity, long maxExtrapolationUs) {
+        if (capacity < 2) {
+            throw new IllegalArgumentException("track capacity must be >= 2, got " + capacity);
+        }
+        this.capacity = capacity;
+        this.knotUs = new long[capacity];
+        this.knotH = new float[capacity * S];
+        this.intervalD = new float[capacity * S];
+        this.resetAtEnd = new boolean[capacity];
+        setMaxExtrapolationUs(maxExtrapolationUs);
+    }
+
+    public void setMaxExtrapolationUs(long us) {
+        if (us < 0) {
+            throw new IllegalArgumentException("max extrapolation must be >= 0 us, got " + us);
+        }
+        this.maxExtrapolationUs = us;
+    }
+
+    public void clear() {
+        newest = -1;
+        count = 0;
+        cursor = 0;
+    }
+
+    public int size() {
+        return count;
+    }
+
+    public boolean isEmpty() {
+        return count == 0;
+    }
+
+    public long newestUs() {
+        return knotUs[newest];
+    }
+
+    public long oldestUs() {
+        return knotUs[oldestSlot()];
+    }
+
+    private int oldestSlot() {
+        return Math.floorMod(newest - count + 1, capacity);
+    }
+
+    /**
+     * Appends a knot at {@code tUs} (must be later than the newest). {@code endOfInterval} is the
+     * homography reached at this time by the interval from the previous knot (ignored for the first
+     * knot); {@code fromHere} the homography that holds from here on (different only after a reset).
+     */
+    public void append(long tUs, double[] endOfInterval, double[] fromHere) {
+        if (count > 0) {
+            if (tUs <= knotUs[newest]) {
+                throw new IllegalArgumentException("knots must be appended in time order: " + tUs + " <= " + knotUs[newest]);
+            }
+            int p = newest * S;
+            for (int k = 0; k < S; k++) {
+                intervalD[p + k] = (float) (endOfInterval[k] - knotH[p + k]);
+            }
+            boolean reset = false;
+            for (int k = 0; k < S && !reset; k++) {
+                reset = endOfInterval[k] != fromHere[k];
+            }
+            resetAtEnd[newest] = reset;
+        }
+        newest = (newest + 1) % capacity;
+        if (count < capacity) {
+            count++;
+        }
+        knotUs[newest] = tUs;
+        int q = newest * S;
+        for (int k = 0; k < S; k++) {
+            knotH[q + k] = (float) fromHere[k];
+            intervalD[q + k] = 0f;
+        }
+        resetAtEnd[newest] = false;
+    }
+
+    /** Fills {@code seg} with the segment that covers {@code tUs}. */
+    public void locate(long tUs, TransformSegment seg) {
+        if (count == 0) {
+            seg.setIdentity();
+            return;
+        }
+        long newestUs = knotUs[newest];
+        if (tUs >= newestUs) {
+            locateAfterNewest(tUs, newestUs, seg);
+            return;
+        }
+        int oldest = oldestSlot();
+        if (tUs < knotUs[oldest]) {
+            seg.setConstant(TransformSegment.Kind.HELD, Long.MIN_VALUE, knotUs[oldest], knotH, oldest * S);
+            return;
+        }
+        int slot = findInterval(tUs, oldest);
+        int next = (slot + 1) % capacity;
+        seg.kind = TransformSegment.Kind.INTERPOLATED;
+        seg.startUs = knotUs[slot];
+        seg.endUs = knotUs[next];
+        seg.originUs = seg.startUs;
+        seg.invSpanPerUs = (float) (1.0 / (seg.endUs - seg.startUs));
+        System.arraycopy(knotH, slot * S, seg.c, 0, S);
+        System.arraycopy(intervalD, slot * S, seg.d, 0, S);
+    }
+
+    /** The newest knot's homography, held over all time: the jAER Steadicam's timing. */
+    public void locateNewest(TransformSegment seg) {
+        if (count == 0) {
+            seg.setIdentity();
+        } else {
+            seg.setConstant(TransformSegment.Kind.HELD, Long.MIN_VALUE, Long.MAX_VALUE, knotH, newest * S);
+        }
+    }
+
+    private void locateAfterNewest(long tUs, long newestUs, TransformSegment seg) {
+        int prev = Math.floorMod(newest - 1, capacity);
+        boolean canExtrapolate = count >= 2 && !resetAtEnd[prev] && maxExtrapolationUs > 0;
+        if (!canExtrapolate) {
+            seg.setConstant(TransformSegment.Kind.HELD, newestUs, Long.MAX_VALUE, knotH, newest * S);
+            return;
+        }
+        long spanUs = newestUs - knotUs[prev];
+        long limitUs = newestUs + maxExtrapolationUs;
+        float inv = (float) (1.0 / spanUs);
+        if (tUs < limitUs) {
+            seg.kind = TransformSegment.Kind.EXTRAPOLATED;
+            seg.startUs = newestUs;
+            seg.endUs = limitUs;
+            seg.originUs = newestUs;
+            seg.invSpanPerUs = inv;
+            System.arraycopy(knotH, newest * S, seg.c, 0, S);
+            System.arraycopy(intervalD, prev * S, seg.d, 0, S);
+        } else {
+            // Held at the extrapolation limit.
+            float a = (float) ((double) maxExtrapolationUs / spanUs);
+            seg.kind = TransformSegment.Kind.HELD;
+            seg.startUs = limitUs;
+            seg.endUs = Long.MAX_VALUE;
+            seg.originUs = limitUs;
+            seg.invSpanPerUs = 0;
+            for (int k = 0; k < S; k++) {
+                seg.c[k] = knotH[newest * S + k] + a * intervalD[prev * S + k];
+                seg.d[k] = 0;
+            }
+        }
+    }
+
+    /** Slot of the interval [knot(slot), knot(slot+1)) containing tUs; oldest &lt;= t &lt; newest holds. */
+    private int findInterval(long tUs, int oldest) {
+        // Events mostly arrive in time order: try the last interval found and its successor first.
+        int c = cursor;
+        if (isInInterval(c, tUs)) {
+            return c;
+        }
+        int c1 = (c + 1) % capacity;
+        if (isInInterval(c1, tUs)) {
+            cursor = c1;
+            return c1;
+        }
+        int lo = 0; // logical indices from the oldest
+        int hi = count - 1;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (knotUs[(oldest + mid) % capacity] <= tUs) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        cursor = (oldest + lo) % capacity;
+        return cursor;
+    }
+
+    private boolean isInInterval(int slot, long tUs) {
+        if (count < 2 || slot == newest || !isLive(slot)) {
+            return false;
+        }
+        return knotUs[slot] <= tUs && tUs < knotUs[(slot + 1) % capacity];
+    }
+
+    private boolean isLive(int slot) {
+        int age = Math.floorMod(newest - slot, capacity);
+        return age < count;
+    }
+
+    /** Applies the newest knot's homography to (xPx, yPx); writes the result into out[0..1]. */
+    public void mapWithNewest(double xPx, double yPx, double[] out) {
+        if (count == 0) {
+            out[0] = xPx;
+            out[1] = yPx;
+            return;
+        }
+        int p = newest * S;
+        double w = knotH[p + 6] * xPx + knotH[p + 7] * yPx + knotH[p + 8];
+        out[0] = (knotH[p] * xPx + knotH[p + 1] * yPx + knotH[p + 2]) / w;
+        out[1] = (knotH[p + 3] * xPx + knotH[p + 4] * yPx + knotH[p + 5]) / w;
+    }
+}

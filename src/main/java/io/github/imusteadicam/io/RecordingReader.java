@@ -1,0 +1,25 @@
+package io.github.imusteadicam.io;
+
+import java.io.Closeable;
+import java.io.IOException;
+
+/**
+ * Streams a recording chunk by chunk in bounded memory. Implementations: AEDAT 2.0, 3.1 and 4.0.
+ * Errors in the input are thrown as {@link RecordingFormatException}, which names the file and the
+ * byte offset.
+ */
+public interface RecordingReader extends Closeable {
+    /** What the header says: format, sensor size, streams, IMU scales. Available right after opening. */
+    RecordingInfo info();
+
+    /**
+     * Clears {@code chunk} and fills it with the next part of the recording (events and IMU samples in
+     * file order, timestamps in microseconds as written in the file after 32-bit wrap unwrapping).
+     *
+     * @return false when the end of the file was reached and nothing was read
+     */
+    boolean read(RecordingChunk chunk) throws IOException;
+
+    /** Byte offset in the file of the next unread byte (for progress bars and error messages). */
+    long position();
+}
