@@ -1,0 +1,307 @@
+package io.github.imusteadicam.jaer;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
+import java.util.ArrayList;
+import java.util.Enumeration;
+import java.util.HexFormat;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Properties;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipFile;
+import java.util.zip.ZipOutputStream;
+
+/**
+ * Installs the plugin into a jAER folder and takes it out again. jAER 3.3 loads only the filters
+ * named in allowlists inside its jAER.jar, so installing is two steps: copy the plugin jar into
+ * DIR/jars (the launcher puts every jar there on the class path) and add the filter's class name to
+ * both allowlists, after keeping a backup of the original jAER.jar. Both steps are idempotent; a
+ * jAER update replaces jAER.jar and undoes the second one, so install again after updating.
+ *
+ * <p>Uses no jAER types: it edits files only.
+ */
+public final class JaerInstaller {
+    public static final String FILTER_CLASS = "io.github.imusteadicam.jaer.ImuSteadicam";
+    public static final List<String> ALLOWLISTS = List.of(
+            "net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter2D.txt",
+            "net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter.txt");
+    /** jAER versions whose allowlist mechanism this installer knows. */
+    public static final List<String> KNOWN_VERSION_PREFIXES = List.of("3.3");
+    static final String PLUGIN_JAR_NAME = "imu-steadicam.jar";
+    static final String BACKUP_NAME = "jAER.jar.imu-steadicam-backup";
+    static final String RECORD_NAME = "imu-steadicam.install.properties";
+
+    /** What an install or uninstall did, for the command's output. */
+    public record Outcome(List<String> actions) {
+        @Override
+        public String toString() {
+            return String.join(System.lineSeparator(), actions);
+        }
+    }
+
+    /** A jAER folder that cannot be installed into; the message says what and where. */
+    public static final class InstallException extends IOException {
+        private static final long serialVersionUID = 1L;
+
+        public InstallException(String message) {
+            super(message);
+        }
+    }
+
+    private final Path jaerHome;
+    private final Path jaerJar;
+    private final Path jarsDir;
+    private final java.util.function.Predicate<Path> writable;
+
+    public JaerInstaller(Path jaerHome) {
+        this(jaerHome, Files::isWritable);
+    }
+
+    /** With a writability probe (tests run as root, for whom every file is writable). */
+    JaerInstaller(Path jaerHome, java.util.function.Predicate<Path> writable) {
+        this.writable = writable;
+        this.jaerHome = jaerHome.toAbsolutePath().normalize();
+        this.jaerJar = this.jaerHome.resolve("dist").resolve("jAER.jar");
+        this.jarsDir = this.jaerHome.resolve("jars");
+    }
+
+    /** The jAER version from DIR/VERSION.txt (or "unknown"). */
+    public String jaerVersion() throws IOException {
+        Path v = jaerHome.resolve("VERSION.txt");
+        return Files.isRegularFile(v) ? Files.readString(v, StandardCharsets.UTF_8).strip() : "unknown";
+    }
+
+    /** Installs {@code pluginJar}; {@code force} accepts a jAER version this installer does not know. */
+    public Outcome install(Path pluginJar, boolean force) throws IOException {
+        checkJaerFolder();
+        checkVersion(force);
+        checkPluginJar(pluginJar);
+        checkWritable();
+        List<String> actions = new ArrayList<>();
+        Path backup = jaerJar.resolveSibling(BACKUP_NAME);
+        if (!Files.exists(backup)) {
+            Files.copy(jaerJar, backup, StandardCopyOption.COPY_ATTRIBUTES);
+            actions.add("backed up " + jaerJar + " to " + backup);
+        }
+        Path target = jarsDir.resolve(PLUGIN_JAR_NAME);
+        Files.copy(pluginJar, target, StandardCopyOption.REPLACE_EXISTING);
+        actions.add("copied " + pluginJar + " to " + target);
+        if (rewriteAllowlists(true)) {
+            actions.add("added " + FILTER_CLASS + " to the filter allowlists in " + jaerJar);
+        } else {
+            actions.add(FILTER_CLASS + " was already in the allowlists of " + jaerJar);
+        }
+        Properties record = new Properties();
+        record.setProperty("jaerJarSha256", sha256(jaerJar));
+        record.setProperty("filterClass", FILTER_CLASS);
+        try (OutputStream out = Files.newOutputStream(jarsDir.resolve(RECORD_NAME))) {
+            record.store(out, "written by steadicam jaer install; used by steadicam jaer uninstall");
+        }
+        return new Outcome(actions);
+    }
+
+    /**
+     * Takes the plugin out: restores the backed-up jAER.jar when the current one is the jar this
+     * installer wrote, else (jAER was updated since) only removes the class name from the allowlists.
+     */
+    public Outcome uninstall() throws IOException {
+        checkJaerFolder();
+        checkWritable();
+        List<String> actions = new ArrayList<>();
+        Path backup = jaerJar.resolveSibling(BACKUP_NAME);
+        Path recordFile = jarsDir.resolve(RECORD_NAME);
+        String writtenSha = null;
+        if (Files.isRegularFile(recordFile)) {
+            Properties record = new Properties();
+            try (InputStream in = Files.newInputStream(recordFile)) {
+                record.load(in);
+            }
+            writtenSha = record.getProperty("jaerJarSha256");
+        }
+        if (Files.isRegularFile(backup) && writtenSha != null && writtenSha.equals(sha256(jaerJar))) {
+            Files.move(backup, jaerJar, StandardCopyOption.REPLACE_EXISTING);
+            actions.add("restored " + jaerJar + " from " + backup);
+        } else {
+            if (rewriteAllowlists(false)) {
+                actions.add("removed " + FILTER_CLASS + " from the allowlists in " + jaerJar);
+            } else {
+                actions.add(FILTER_CLASS + " was not in the allowlists of " + jaerJar);
+            }
+            if (Files.deleteIfExists(backup)) {
+                actions.add("deleted the outdated backup " + backup + " (jAER.jar changed since the install)");
+            }
+        }
+        if (Files.deleteIfExists(jarsDir.resolve(PLUGIN_JAR_NAME))) {
+            actions.add("deleted " + jarsDir.resolve(PLUGIN_JAR_NAME));
+        }
+        Files.deleteIfExists(recordFile);
+        return new Outcome(actions);
+    }
+
+    /** True when the plugin jar is in DIR/jars and the class name is in both allowlists. */
+    public boolean isInstalled() throws IOException {
+        checkJaerFolder();
+        if (!Files.isRegularFile(jarsDir.resolve(PLUGIN_JAR_NAME))) {
+            return false;
+        }
+        try (ZipFile zip = new ZipFile(jaerJar.toFile())) {
+            for (String name : ALLOWLISTS) {
+                if (!lines(zip, zip.getEntry(name)).contains(FILTER_CLASS)) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    private void checkJaerFolder() throws IOException {
+        if (!Files.isDirectory(jaerHome)) {
+            throw new InstallException("not a folder: " + jaerHome);
+        }
+        if (!Files.isRegularFile(jaerJar)) {
+            throw new InstallException("not a jAER folder: " + jaerJar + " is missing (expected an installed jAER or a "
+                    + "jAER build with dist/jAER.jar, jars/ and lib/)");
+        }
+        if (!Files.isDirectory(jarsDir)) {
+            throw new InstallException("not a jAER folder: " + jarsDir + " is missing");
+        }
+        try (ZipFile zip = new ZipFile(jaerJar.toFile())) {
+            for (String name : ALLOWLISTS) {
+                if (zip.getEntry(name) == null) {
+                    throw new InstallException(jaerJar + " has no filter allowlist " + name
+                            + ": this jAER loads filters differently and is not supported");
+                }
+            }
+            Enumeration<? extends ZipEntry> e = zip.entries();
+            while (e.hasMoreElements()) {
+                String n = e.nextElement().getName();
+                if (n.startsWith("META-INF/") && (n.endsWith(".SF") || n.endsWith(".RSA") || n.endsWith(".DSA"))) {
+                    throw new InstallException(jaerJar + " is signed (" + n + "); editing it would break the signature");
+                }
+            }
+        } catch (java.util.zip.ZipException ze) {
+            throw new InstallException("not a jAER folder: " + jaerJar + " is not a readable jar (" + ze.getMessage() + ")");
+        }
+    }
+
+    private void checkVersion(boolean force) throws IOException {
+        String v = jaerVersion();
+        boolean known = KNOWN_VERSION_PREFIXES.stream().anyMatch(v::startsWith);
+        if (!known && !force) {
+            throw new InstallException("jAER version '" + v + "' in " + jaerHome.resolve("VERSION.txt")
+                    + " is not one this installer knows (" + String.join(", ", KNOWN_VERSION_PREFIXES)
+                    + ".x); use --force to install anyway");
+        }
+    }
+
+    private static void checkPluginJar(Path pluginJar) throws IOException {
+        if (!Files.isRegularFile(pluginJar)) {
+            throw new InstallException("plugin jar not found: " + pluginJar + " (build it with mvn package)");
+        }
+        String entry = FILTER_CLASS.replace('.', '/') + ".class";
+        try (ZipFile zip = new ZipFile(pluginJar.toFile())) {
+            if (zip.getEntry(entry) == null) {
+                throw new InstallException(pluginJar + " does not contain " + entry + ": not the plugin jar");
+            }
+        }
+    }
+
+    private void checkWritable() throws IOException {
+        for (Path p : List.of(jaerJar.getParent(), jaerJar, jarsDir)) {
+            if (!writable.test(p)) {
+                throw new InstallException("read-only jAER install: cannot write " + p
+                        + "; run as the user who owns the jAER folder, or install into a copy of it");
+            }
+        }
+    }
+
+    /** Adds (or removes) the class name in both allowlists; returns true when the jar changed. */
+    private boolean rewriteAllowlists(boolean add) throws IOException {
+        Map<String, byte[]> replaced = new LinkedHashMap<>();
+        try (ZipFile zip = new ZipFile(jaerJar.toFile())) {
+            for (String name : ALLOWLISTS) {
+                List<String> lines = lines(zip, zip.getEntry(name));
+                boolean has = lines.contains(FILTER_CLASS);
+                if (add && !has) {
+                    lines.add(FILTER_CLASS);
+                } else if (!add && has) {
+                    lines.removeIf(FILTER_CLASS::equals);
+                } else {
+                    continue;
+                }
+                replaced.put(name, (String.join("\n", lines) + "\n").getBytes(StandardCharsets.UTF_8));
+            }
+        }
+        if (replaced.isEmpty()) {
+            return false;
+        }
+        Path tmp = Files.createTempFile(jaerJar.getParent(), "jAER.jar.", ".tmp");
+        try {
+            copyJarReplacing(jaerJar, tmp, replaced);
+            Files.move(tmp, jaerJar, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        } catch (AccessDeniedException e) {
+            throw new InstallException("read-only jAER install: cannot replace " + jaerJar + " (" + e.getMessage() + ")");
+        } finally {
+            Files.deleteIfExists(tmp);
+        }
+        return true;
+    }
+
+    private static void copyJarReplacing(Path src, Path dst, Map<String, byte[]> replaced) throws IOException {
+        try (ZipFile zip = new ZipFile(src.toFile()); ZipOutputStream out = new ZipOutputStream(Files.newOutputStream(dst))) {
+            Enumeration<? extends ZipEntry> entries = zip.entries();
+            while (entries.hasMoreElements()) {
+                ZipEntry e = entries.nextElement();
+                ZipEntry copy = new ZipEntry(e.getName());
+                copy.setTime(e.getTime());
+                byte[] body = replaced.get(e.getName());
+                out.putNextEntry(copy);
+                if (body != null) {
+                    out.write(body);
+                } else {
+                    try (InputStream in = zip.getInputStream(e)) {
+                        in.transferTo(out);
+                    }
+                }
+                out.closeEntry();
+            }
+        }
+    }
+
+    private static List<String> lines(ZipFile zip, ZipEntry entry) throws IOException {
+        List<String> out = new ArrayList<>();
+        try (InputStream in = zip.getInputStream(entry)) {
+            for (String l : new String(in.readAllBytes(), StandardCharsets.UTF_8).split("\\R")) {
+                if (!l.isBlank()) {
+                    out.add(l.strip());
+                }
+            }
+        }
+        return out;
+    }
+
+    private static String sha256(Path p) throws IOException {
+        try {
+            MessageDigest md = MessageDigest.getInstance("SHA-256");
+            try (InputStream in = Files.newInputStream(p)) {
+                byte[] buf = new byte[1 << 16];
+                for (int r; (r = in.read(buf)) > 0; ) {
+                    md.update(buf, 0, r);
+                }
+            }
+            return HexFormat.of().formatHex(md.digest());
+        } catch (NoSuchAlgorithmException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+}

@@ -1,0 +1,63 @@
+package io.github.imusteadicam;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+
+/** The layering rule of docs/architecture.md, checked on the sources. */
+class ArchitectureTest {
+    private static final Path ROOT = Path.of("src/main/java/io/github/imusteadicam");
+    private static final Pattern REF = Pattern.compile("\\b(?:import\\s+(?:static\\s+)?)?((?:io\\.github\\.imusteadicam|net\\.sf\\.jaer|eu\\.seebetter|com\\.jogamp|picocli|com\\.google|net\\.jpountz|com\\.github|org\\.usb4java)[\\w.]*)");
+
+    private static List<String> violations(String layer, List<String> allowedPrefixes) throws IOException {
+        List<String> bad = new ArrayList<>();
+        try (Stream<Path> files = Files.walk(ROOT.resolve(layer))) {
+            for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
+                for (String line : Files.readAllLines(f)) {
+                    String code = line.strip();
+                    if (code.startsWith("*") || code.startsWith("//") || code.startsWith("/*")) {
+                        continue;
+                    }
+                    Matcher m = REF.matcher(code);
+                    while (m.find()) {
+                        String ref = m.group(1);
+                        if (allowedPrefixes.stream().noneMatch(ref::startsWith)) {
+                            bad.add(f + ": " + ref);
+                        }
+                    }
+                }
+            }
+        }
+        return bad;
+    }
+
+    @Test
+    void coreDependsOnNothingElse() throws IOException {
+        assertTrue(Files.isDirectory(ROOT.resolve("core")), "run from the project root");
+        assertEquals(List.of(), violations("core", List.of("io.github.imusteadicam.core")));
+    }
+
+    @Test
+    void simAndMetricsDependOnlyOnTheCore() throws IOException {
+        for (String layer : List.of("sim", "metrics")) {
+            if (Files.isDirectory(ROOT.resolve(layer))) {
+                assertEquals(List.of(), violations(layer, List.of("io.github.imusteadicam.core", "io.github.imusteadicam." + layer)), layer);
+            }
+        }
+    }
+
+    @Test
+    void ioDoesNotReachIntoEdgesAboveIt() throws IOException {
+        assertEquals(List.of(), violations("io", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",
+                "com.google.flatbuffers", "net.jpountz", "com.github.luben")));
+    }
+}
