@@ -1,0 +1,145 @@
+package io.github.imusteadicam.sim;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import java.util.Arrays;
+import java.util.function.Consumer;
+
+/**
+ * A whole simulated recording in memory: events sorted by timestamp, per-event ground truth and kind
+ * (index-aligned with {@link #events}), the IMU samples (camera-frame axes, AxisMapping
+ * {@code IDENTITY}), and the camera, scene and motion, so that a test can ask for the true orientation
+ * at any time.
+ */
+public final class SimulatedRecording {
+    public final EventBatch events;
+    public final ImuBatch imu;
+    /** Ground-truth stabilized x per event, reference-image pixels; length = {@code events.size}. */
+    public final double[] truthXPx;
+    /** Ground-truth stabilized y per event, reference-image pixels. */
+    public final double[] truthYPx;
+    /** {@link EventKind} per event. */
+    public final byte[] kind;
+    private final SimulationConfig config;
+    private final PlanarScene scene;
+    private final CameraMotion motion;
+
+    SimulatedRecording(EventBatch events, ImuBatch imu, double[] truthXPx, double[] truthYPx, byte[] kind,
+            SimulationConfig config, PlanarScene scene, CameraMotion motion) {
+        this.events = events;
+        this.imu = imu;
+        this.truthXPx = truthXPx;
+        this.truthYPx = truthYPx;
+        this.kind = kind;
+        this.config = config;
+        this.scene = scene;
+        this.motion = motion;
+    }
+
+    public int size() {
+        return events.size;
+    }
+
+    public CameraModel camera() {
+        return config.camera();
+    }
+
+    public SimulationConfig config() {
+        return config;
+    }
+
+    public PlanarScene scene() {
+        return scene;
+    }
+
+    public CameraMotion motion() {
+        return motion;
+    }
+
+    /** Number of events of one {@link EventKind}. */
+    public int count(byte eventKind) {
+        int n = 0;
+        for (int i = 0; i < events.size; i++) {
+            if (kind[i] == eventKind) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    private double motionTimeS(long timestampUs) {
+        return (timestampUs - config.t0Us()) * 1e-6;
+    }
+
+    /** True R(t) (camera to reference), row-major 3x3, at an event-clock time. */
+    public double[] orientationAt(long timestampUs) {
+        double[] r = new double[9];
+        motion.orientation(motionTimeS(timestampUs), r);
+        return r;
+    }
+
+    /** True orientation as a rotation vector (axis times angle, radians, camera-to-reference). */
+    public double[] rotationVectorRadAt(long timestampUs) {
+        double[] rv = new double[3];
+        Rotation3.log(orientationAt(timestampUs), rv);
+        return rv;
+    }
+
+    /** True camera-frame body rate in deg/s (no bias, noise or delay). */
+    public double[] bodyRateDegPerSAt(long timestampUs) {
+        double[] w = new double[3];
+        motion.bodyRateRadPerS(motionTimeS(timestampUs), w);
+        for (int i = 0; i < 3; i++) {
+            w[i] = Math.toDegrees(w[i]);
+        }
+        return w;
+    }
+
+    /** Ground-truth stabilized position {u, v} of pixel (u, v) at a time, by the {@link GroundTruth} formula. */
+    public double[] truthAt(double uPx, double vPx, long timestampUs) {
+        double[] out = new double[2];
+        GroundTruth.stabilizedPositionPx(camera(), orientationAt(timestampUs), uPx, vPx, out);
+        return out;
+    }
+
+    /** Copies streamed chunks into growing arrays. */
+    static final class Collector implements Consumer<SimulatedChunk> {
+        private final EventBatch events = new EventBatch(1 << 16);
+        private final ImuBatch imu = new ImuBatch(1 << 12);
+        private double[] truthX = new double[1 << 16];
+        private double[] truthY = new double[1 << 16];
+        private byte[] kind = new byte[1 << 16];
+
+        @Override
+        public void accept(SimulatedChunk c) {
+            int base = events.size;
+            int n = c.events.size;
+            events.ensureCapacity(base + n);
+            System.arraycopy(c.events.timestampUs, 0, events.timestampUs, base, n);
+            System.arraycopy(c.events.xPx, 0, events.xPx, base, n);
+            System.arraycopy(c.events.yPx, 0, events.yPx, base, n);
+            System.arraycopy(c.events.polarity, 0, events.polarity, base, n);
+            System.arraycopy(c.events.flags, 0, events.flags, base, n);
+            events.size = base + n;
+            if (truthX.length < events.size) {
+                int cap = Math.max(events.size, truthX.length * 2);
+                truthX = Arrays.copyOf(truthX, cap);
+                truthY = Arrays.copyOf(truthY, cap);
+                kind = Arrays.copyOf(kind, cap);
+            }
+            System.arraycopy(c.truthXPx, 0, truthX, base, n);
+            System.arraycopy(c.truthYPx, 0, truthY, base, n);
+            System.arraycopy(c.kind, 0, kind, base, n);
+            for (int i = 0; i < c.imu.size; i++) {
+                imu.add(c.imu.timestampUs[i], c.imu.gyroXDegPerS[i], c.imu.gyroYDegPerS[i], c.imu.gyroZDegPerS[i],
+                        c.imu.accelXG[i], c.imu.accelYG[i], c.imu.accelZG[i], c.imu.temperatureC[i]);
+            }
+        }
+
+        SimulatedRecording finish(SimulationConfig config, PlanarScene scene, CameraMotion motion) {
+            int n = events.size;
+            return new SimulatedRecording(events, imu, Arrays.copyOf(truthX, n), Arrays.copyOf(truthY, n),
+                    Arrays.copyOf(kind, n), config, scene, motion);
+        }
+    }
+}

@@ -1,0 +1,77 @@
+package io.github.imusteadicam.sim;
+
+/**
+ * Ready-made simulations of the paper's two experiments, on a DAVIS240 (the paper's sensor) or a
+ * DAVIS346 (same 18.5 um pixels and 6 mm lens, larger array). The pieces (config builder, scene,
+ * motion) are public too, so a test can change one parameter and keep the rest.
+ */
+public final class SimulationPresets {
+    /** Distance of the paper with the cross (Fig. 5). */
+    public static final double FIG5_PLANE_DISTANCE_M = 0.5;
+    /** Distance of the office texture (Fig. 4); only sets the texture's scale, the camera only rotates. */
+    public static final double FIG4_PLANE_DISTANCE_M = 0.5;
+    /** Peak pan rate of the Fig. 4 sweeps. */
+    public static final double FIG4_PAN_RATE_DEG_PER_S = 30;
+    /** Peak rate of the hand jitter on top of the Fig. 4 pan. */
+    public static final double FIG4_JITTER_DEG_PER_S = 2;
+
+    private SimulationPresets() {}
+
+    /** Default config (see {@link SimulationConfig}) with a seed, duration and camera. */
+    public static SimulationConfig.Builder config(CameraModel camera, long seed, long durationUs) {
+        return SimulationConfig.builder().camera(camera).seed(seed).durationUs(durationUs);
+    }
+
+    /** One image pixel measured on a plane at this distance: the width over which edges are blurred. */
+    public static double pixelFootprintM(CameraModel camera, double planeDistanceM) {
+        return planeDistanceM / Math.max(camera.fxPx(), camera.fyPx());
+    }
+
+    /** Fig. 5 scene: the black cross (4 cm x 6 mm bars) centred on white paper at 50 cm. */
+    public static PlanarScene paperFig5Scene(CameraModel camera) {
+        double edge = pixelFootprintM(camera, FIG5_PLANE_DISTANCE_M);
+        return new PlanarScene(CrossTexture.paperFig5(edge), FIG5_PLANE_DISTANCE_M, CrossTexture.WHITE);
+    }
+
+    /** Fig. 5 on a DAVIS240: the cross while the camera shakes at about 7 Hz, about 200 deg/s. */
+    public static SyntheticDavis paperFig5Shake(long seed, long durationUs) {
+        return paperFig5Shake(CameraModel.davis240(), seed, durationUs);
+    }
+
+    /** Fig. 5 on a DAVIS346. */
+    public static SyntheticDavis paperFig5ShakeDavis346(long seed, long durationUs) {
+        return paperFig5Shake(CameraModel.davis346(), seed, durationUs);
+    }
+
+    public static SyntheticDavis paperFig5Shake(CameraModel camera, long seed, long durationUs) {
+        return new SyntheticDavis(config(camera, seed, durationUs).build(), paperFig5Scene(camera),
+                ShakeMotion.paperFig5());
+    }
+
+    /** Fig. 4 scene: the procedural office texture of this seed. */
+    public static PlanarScene paperFig4Scene(CameraModel camera, long seed) {
+        double edge = pixelFootprintM(camera, FIG4_PLANE_DISTANCE_M);
+        return new PlanarScene(new OfficeTexture(SyntheticDavis.streamSeed(seed, 5), edge),
+                FIG4_PLANE_DISTANCE_M, 0.5);
+    }
+
+    /** Fig. 4 motion: back-and-forth 30 deg/s pan sweeps with 2 deg/s jitter. */
+    public static PanMotion paperFig4Motion(long durationUs) {
+        return PanMotion.sweeps(durationUs, FIG4_PAN_RATE_DEG_PER_S, FIG4_JITTER_DEG_PER_S);
+    }
+
+    /** Fig. 4 on a DAVIS240: the cluttered office while the camera pans. */
+    public static SyntheticDavis paperFig4OfficePan(long seed, long durationUs) {
+        return paperFig4OfficePan(CameraModel.davis240(), seed, durationUs);
+    }
+
+    /** Fig. 4 on a DAVIS346. */
+    public static SyntheticDavis paperFig4OfficePanDavis346(long seed, long durationUs) {
+        return paperFig4OfficePan(CameraModel.davis346(), seed, durationUs);
+    }
+
+    public static SyntheticDavis paperFig4OfficePan(CameraModel camera, long seed, long durationUs) {
+        return new SyntheticDavis(config(camera, seed, durationUs).build(), paperFig4Scene(camera, seed),
+                paperFig4Motion(durationUs));
+    }
+}

@@ -1,0 +1,402 @@
+package io.github.imusteadicam.sim;
+
+import java.util.Random;
+import java.util.function.Consumer;
+
+/**
+ * A deterministic synthetic DAVIS: DVS events, gyro/accelerometer samples and, per event, the ground
+ * truth stabilized position, for a rotating camera looking at a {@link PlanarScene}. Same config (incl.
+ * seed), scene and motion give bit-identical output.
+ *
+ * <p>Conventions: camera frame x right, y down, z forward, right-handed; pixel (u, v) with u right,
+ * v down, (0, 0) the top-left pixel, centres at integer coordinates; pinhole {@code u = fx X/Z + cx},
+ * {@code v = fy Y/Z + cy} ({@link CameraModel}). Orientation R(t) maps camera vectors to the reference
+ * frame (the camera at t = 0): {@code d_ref = R(t) d_cam}; body rate w in the camera frame with
+ * {@code dR/dt = R [w]x} ({@link CameraMotion}). Ground truth of an event at pixel p and time t:
+ * {@code project(K R(t) K^-1 p)} ({@link GroundTruth}), evaluated at the event's timestamp.
+ *
+ * <p>DVS model, per pixel: log intensity {@code L = ln(I + eps)} sampled at the pixel centre (or the
+ * mean intensity of a 2x2 supersample), a reference level Lref and per-pixel ON/OFF thresholds
+ * {@code C + N(0, mismatch)} (at least 0.01). Between two simulation steps L is taken as linear in time;
+ * each crossing of {@code Lref + C_on} or {@code Lref - C_off} emits an event at the interpolated
+ * crossing time (floored to whole microseconds) and moves Lref by +-C, so a step with several crossings
+ * gives several events. After an event the pixel is held in reset for the refractory period: it emits
+ * nothing and Lref follows L, so at the end of the period Lref = L (changes during the period are
+ * lost, as in the real pixel, instead of being emitted late). The first {@code warmupUs} after t0
+ * hold every pixel in reset the same way, which initialises Lref without events.
+ * Background noise (Poisson, rate per pixel, uniform random pixel, random polarity) and the hot pixel
+ * (ON every {@code hotPixelPeriodUs}) are added independently of the pixel state, from t0 + warm-up.
+ * The events of a step are sorted by timestamp (stable counting sort) before they are appended.
+ *
+ * <p>Stepping: the step is chosen so that no pixel moves more than {@code maxShiftPerStepPx}: the image
+ * speed is bounded by {@link CameraModel#maxImageSpeedPxPerRad()} times a bound of |w| over the step
+ * (|w| now plus the motion's angular-acceleration bound times the longest step), and the step is capped
+ * at {@code maxStepUs}. Steps are whole microseconds and do not depend on the chunking.
+ *
+ * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection, one
+ * texture sample and one log; nothing is allocated per event.
+ */
+public final class SyntheticDavis {
+    /** Thresholds are kept above this so that mismatch cannot make a pixel fire without a change. */
+    private static final double MIN_THRESHOLD = 0.01;
+
+    private final SimulationConfig config;
+    private final PlanarScene scene;
+    private final CameraMotion motion;
+    private long lastStepCount;
+
+    public SyntheticDavis(SimulationConfig config, PlanarScene scene, CameraMotion motion) {
+        this.config = config;
+        this.scene = scene;
+        this.motion = motion;
+    }
+
+    public SimulationConfig config() {
+        return config;
+    }
+
+    public PlanarScene scene() {
+        return scene;
+    }
+
+    public CameraMotion motion() {
+        return motion;
+    }
+
+    public CameraModel camera() {
+        return config.camera();
+    }
+
+    /** Number of simulation steps of the last completed run. */
+    public long lastStepCount() {
+        return lastStepCount;
+    }
+
+    /** Runs the whole recording and keeps it in memory (for short recordings and tests). */
+    public SimulatedRecording collect() {
+        SimulatedRecording.Collector collector = new SimulatedRecording.Collector();
+        stream(collector);
+        return collector.finish(config, scene, motion);
+    }
+
+    /**
+     * Runs the whole recording and hands it to {@code consumer} chunk by chunk, in time order. Memory is
+     * bounded: a chunk holds about {@code chunkDurationUs} of data or about {@code maxEventsPerChunk}
+     * events (plus at most one step's events), and the chunk object is reused — copy what you keep.
+     */
+    public void stream(Consumer<SimulatedChunk> consumer) {
+        new Run(consumer).execute();
+    }
+
+    /** SplitMix64 finaliser: independent seeds for the random streams derived from the one seed. */
+    static long streamSeed(long seed, long stream) {
+        long z = seed + stream * 0x9E3779B97F4A7C15L;
+        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
+    }
+
+    /** The state of one run; a fresh one per call keeps runs independent and repeatable. */
+    private final class Run {
+        private final Consumer<SimulatedChunk> consumer;
+        private final CameraModel camera = config.camera();
+        private final int width = camera.widthPx();
+        private final int pixels = camera.pixelCount();
+        private final int samplesPerPixel = config.supersample() * config.supersample();
+        /** Bearings K^-1 (u, v, 1) of every sample point; z is 1. */
+        private final double[] bearingX;
+        private final double[] bearingY;
+        private final double[] intensityPrev;
+        private final double[] logPrev;
+        private final double[] logRef;
+        private final double[] thresholdOn;
+        private final double[] thresholdOff;
+        /** End of the current reset hold (refractory or warm-up), us after t0. */
+        private final double[] holdEndUs;
+        private final Random noiseRandom;
+        private final ImuSimulator imu;
+        private final double logEps = config.logEpsilon();
+        private final long refractoryUs = config.refractoryUs();
+        private final long durationUs = config.durationUs();
+        private final long t0Us = config.t0Us();
+        private final double noiseRatePerUs;
+        private final int hotPixel;
+        private final double[] rotation = new double[9];
+        private final double[] rate = new double[3];
+        private final double[] truthRotation = new double[9];
+        private final double[] truth = new double[2];
+        private final SimulatedChunk chunk;
+        // Events of the current step before sorting.
+        private long[] stepTsUs = new long[1024];
+        private int[] stepPixel = new int[1024];
+        private byte[] stepPolarity = new byte[1024];
+        private byte[] stepKind = new byte[1024];
+        private int stepCount;
+        private final int[] bucket;
+        private double nextNoiseUs;
+        private long nextHotUs;
+
+        Run(Consumer<SimulatedChunk> consumer) {
+            this.consumer = consumer;
+            long seed = config.seed();
+            int ss = config.supersample();
+            bearingX = new double[pixels * samplesPerPixel];
+            bearingY = new double[pixels * samplesPerPixel];
+            double[] b = new double[3];
+            for (int i = 0; i < pixels; i++) {
+                int u = i % width;
+                int v = i / width;
+                for (int s = 0; s < samplesPerPixel; s++) {
+                    double du = ss == 1 ? 0 : ((s & 1) == 0 ? -0.25 : 0.25);
+                    double dv = ss == 1 ? 0 : ((s & 2) == 0 ? -0.25 : 0.25);
+                    camera.bearing(u + du, v + dv, b);
+                    bearingX[i * samplesPerPixel + s] = b[0];
+                    bearingY[i * samplesPerPixel + s] = b[1];
+                }
+            }
+            intensityPrev = new double[pixels];
+            logPrev = new double[pixels];
+            logRef = new double[pixels];
+            holdEndUs = new double[pixels];
+            thresholdOn = new double[pixels];
+            thresholdOff = new double[pixels];
+            Random mismatch = new Random(streamSeed(seed, 1));
+            double sigma = config.thresholdMismatchSigma();
+            for (int i = 0; i < pixels; i++) {
+                thresholdOn[i] = Math.max(MIN_THRESHOLD, config.contrastThresholdOn() + sigma * mismatch.nextGaussian());
+                thresholdOff[i] = Math.max(MIN_THRESHOLD, config.contrastThresholdOff() + sigma * mismatch.nextGaussian());
+            }
+            noiseRandom = new Random(streamSeed(seed, 2));
+            imu = new ImuSimulator(config, motion, streamSeed(seed, 3));
+            Random hot = new Random(streamSeed(seed, 4));
+            if (config.hotPixelPeriodUs() <= 0) {
+                hotPixel = -1;
+            } else if (config.hotPixelXPx() >= 0) {
+                hotPixel = config.hotPixelYPx() * width + config.hotPixelXPx();
+            } else {
+                hotPixel = hot.nextInt(pixels);
+            }
+            noiseRatePerUs = config.noiseRateHzPerPixel() * pixels * 1e-6;
+            bucket = new int[(int) config.maxStepUs() + 1];
+            int imuPerChunk = (int) Math.min(1 << 20, config.chunkDurationUs() * config.imuRateHz() * 1e-6 + 8);
+            chunk = new SimulatedChunk(Math.min(config.maxEventsPerChunk(), 1 << 16) + 1024, imuPerChunk);
+        }
+
+        void execute() {
+            long warmupUs = config.warmupUs();
+            motion.orientation(0, rotation);
+            sampleLog(logPrev);
+            System.arraycopy(logPrev, 0, logRef, 0, pixels);
+            java.util.Arrays.fill(holdEndUs, warmupUs);
+            nextNoiseUs = noiseRatePerUs > 0 ? warmupUs + exponential() : Double.POSITIVE_INFINITY;
+            nextHotUs = hotPixel >= 0 ? warmupUs : Long.MAX_VALUE;
+
+            long steps = 0;
+            long tUs = 0;
+            long chunkStartUs = 0;
+            int chunkIndex = 0;
+            double speedPerRad = camera.maxImageSpeedPxPerRad();
+            double accelBound = motion.maxAngularAccelerationRadPerS2();
+            double maxRate = motion.maxRateRadPerS();
+            long maxStepUs = config.maxStepUs();
+            while (tUs < durationUs) {
+                double rateBound = maxRate;
+                if (Double.isFinite(accelBound)) {
+                    motion.bodyRateRadPerS(tUs * 1e-6, rate);
+                    double now = Math.sqrt(rate[0] * rate[0] + rate[1] * rate[1] + rate[2] * rate[2]);
+                    rateBound = Math.min(maxRate, now + accelBound * maxStepUs * 1e-6);
+                }
+                long dtUs = maxStepUs;
+                if (rateBound > 0) {
+                    double dtBound = config.maxShiftPerStepPx() / (speedPerRad * rateBound) * 1e6;
+                    dtUs = Math.max(1, Math.min(maxStepUs, (long) Math.floor(dtBound)));
+                }
+                long endUs = Math.min(durationUs, tUs + dtUs);
+                step(tUs, endUs);
+                steps++;
+                tUs = endUs;
+                if (tUs - chunkStartUs >= config.chunkDurationUs()
+                        || chunk.events.size >= config.maxEventsPerChunk() || tUs == durationUs) {
+                    imu.fill(chunk.imu, chunkStartUs, tUs);
+                    chunk.startUs = t0Us + chunkStartUs;
+                    chunk.endUs = t0Us + tUs;
+                    chunk.index = chunkIndex++;
+                    consumer.accept(chunk);
+                    chunk.clear();
+                    chunkStartUs = tUs;
+                }
+            }
+            lastStepCount = steps;
+        }
+
+        private double exponential() {
+            return -Math.log(1 - noiseRandom.nextDouble()) / noiseRatePerUs;
+        }
+
+        /** Log intensity of every pixel for the orientation in {@link #rotation}. */
+        private void sampleLog(double[] out) {
+            for (int i = 0; i < pixels; i++) {
+                intensityPrev[i] = intensity(i);
+                out[i] = Math.log(intensityPrev[i] + logEps);
+            }
+        }
+
+        /** Linear intensity of pixel {@code pixel} (mean over its sample points) for {@link #rotation}. */
+        private double intensity(int pixel) {
+            double[] r = rotation;
+            int base = pixel * samplesPerPixel;
+            if (samplesPerPixel == 1) {
+                double bx = bearingX[base];
+                double by = bearingY[base];
+                return scene.intensityAlong(r[0] * bx + r[1] * by + r[2], r[3] * bx + r[4] * by + r[5],
+                        r[6] * bx + r[7] * by + r[8]);
+            }
+            double sum = 0;
+            for (int s = 0; s < samplesPerPixel; s++) {
+                double bx = bearingX[base + s];
+                double by = bearingY[base + s];
+                sum += scene.intensityAlong(r[0] * bx + r[1] * by + r[2], r[3] * bx + r[4] * by + r[5],
+                        r[6] * bx + r[7] * by + r[8]);
+            }
+            return sum / samplesPerPixel;
+        }
+
+        /** Advances every pixel from {@code startUs} to {@code endUs} (us after t0) and appends the events. */
+        private void step(long startUs, long endUs) {
+            stepCount = 0;
+            motion.orientation(endUs * 1e-6, rotation);
+            double start = startUs;
+            double end = endUs;
+            double span = end - start;
+            for (int i = 0; i < pixels; i++) {
+                double l0 = logPrev[i];
+                double intensity = intensity(i);
+                // Flat areas (most of the Fig. 5 paper) give the same intensity again: skip the log.
+                double l1 = intensity == intensityPrev[i] ? l0 : Math.log(intensity + logEps);
+                intensityPrev[i] = intensity;
+                logPrev[i] = l1;
+                double hold = holdEndUs[i];
+                if (hold >= end) {
+                    logRef[i] = l1;
+                    continue;
+                }
+                double ref = logRef[i];
+                double slope = (l1 - l0) / span;
+                double from = start;
+                if (hold > start) {
+                    ref = l0 + slope * (hold - start);
+                    from = hold;
+                }
+                double on = thresholdOn[i];
+                double off = thresholdOff[i];
+                while (true) {
+                    boolean isOn;
+                    double level;
+                    if (l1 > ref + on) {
+                        isOn = true;
+                        level = ref + on;
+                    } else if (l1 < ref - off) {
+                        isOn = false;
+                        level = ref - off;
+                    } else {
+                        break;
+                    }
+                    double tc = slope != 0 ? start + (level - l0) / slope : from;
+                    if (tc < from) {
+                        tc = from;
+                    }
+                    long ts = (long) Math.floor(tc);
+                    if (ts >= endUs) {
+                        ts = endUs - 1;
+                    }
+                    addStepEvent(ts, i, isOn, EventKind.SIGNAL);
+                    ref = level;
+                    if (refractoryUs > 0) {
+                        hold = Math.max(ts + refractoryUs, tc);
+                        if (hold >= end) {
+                            ref = l1;
+                            break;
+                        }
+                        ref = l0 + slope * (hold - start);
+                        from = hold;
+                    } else {
+                        from = tc;
+                    }
+                }
+                logRef[i] = ref;
+                holdEndUs[i] = hold;
+            }
+            while (nextNoiseUs < end) {
+                long ts = (long) Math.floor(nextNoiseUs);
+                int pixel = noiseRandom.nextInt(pixels);
+                boolean on = noiseRandom.nextBoolean();
+                addStepEvent(ts, pixel, on, EventKind.NOISE);
+                nextNoiseUs += exponential();
+            }
+            while (nextHotUs < endUs) {
+                addStepEvent(nextHotUs, hotPixel, true, EventKind.HOT_PIXEL);
+                nextHotUs += config.hotPixelPeriodUs();
+            }
+            appendSorted(startUs, endUs);
+        }
+
+        private void addStepEvent(long tsUs, int pixel, boolean on, byte kind) {
+            if (stepCount == stepTsUs.length) {
+                int c = stepCount * 2;
+                stepTsUs = java.util.Arrays.copyOf(stepTsUs, c);
+                stepPixel = java.util.Arrays.copyOf(stepPixel, c);
+                stepPolarity = java.util.Arrays.copyOf(stepPolarity, c);
+                stepKind = java.util.Arrays.copyOf(stepKind, c);
+            }
+            int k = stepCount++;
+            stepTsUs[k] = tsUs;
+            stepPixel[k] = pixel;
+            stepPolarity[k] = (byte) (on ? 1 : 0);
+            stepKind[k] = kind;
+        }
+
+        /** Stable counting sort of the step's events by timestamp, into the chunk, with their truth. */
+        private void appendSorted(long startUs, long endUs) {
+            int n = stepCount;
+            if (n == 0) {
+                return;
+            }
+            int span = (int) (endUs - startUs);
+            java.util.Arrays.fill(bucket, 0, span + 1, 0);
+            for (int k = 0; k < n; k++) {
+                bucket[(int) (stepTsUs[k] - startUs) + 1]++;
+            }
+            for (int b = 1; b <= span; b++) {
+                bucket[b] += bucket[b - 1];
+            }
+            int base = chunk.events.size;
+            chunk.ensureEventCapacity(base + n);
+            long[] outTs = chunk.events.timestampUs;
+            int[] outX = chunk.events.xPx;
+            int[] outY = chunk.events.yPx;
+            byte[] outPol = chunk.events.polarity;
+            byte[] outFlags = chunk.events.flags;
+            for (int k = 0; k < n; k++) {
+                int j = base + bucket[(int) (stepTsUs[k] - startUs)]++;
+                int p = stepPixel[k];
+                outTs[j] = t0Us + stepTsUs[k];
+                outX[j] = p % width;
+                outY[j] = p / width;
+                outPol[j] = stepPolarity[k];
+                outFlags[j] = 0;
+                chunk.kind[j] = stepKind[k];
+            }
+            long lastTs = Long.MIN_VALUE;
+            for (int j = base; j < base + n; j++) {
+                if (outTs[j] != lastTs) {
+                    lastTs = outTs[j];
+                    motion.orientation((lastTs - t0Us) * 1e-6, truthRotation);
+                }
+                GroundTruth.stabilizedPositionPx(camera, truthRotation, outX[j], outY[j], truth);
+                chunk.truthXPx[j] = truth[0];
+                chunk.truthYPx[j] = truth[1];
+            }
+            chunk.events.size = base + n;
+        }
+    }
+}
