@@ -22,7 +22,13 @@
     <usb4java.version>1.3.0</usb4java.version>
     <jogl.version>2.6.0</jogl.version>
     <jmh.version>1.37</jmh.version>
+    <commons-compress.version>1.28.0</commons-compress.version>
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
+    <surefire.version>3.5.2</surefire.version>
+    <!-- Packages of the jAER compile-time stand-in (src/jaer-api/java); never allowed into a jar. -->
+    <jaer.standin.dir>${project.basedir}/src/jaer-api/java</jaer.standin.dir>
+    <!-- X display number used when -Djaer.home=... is given and DISPLAY is unset (Xvfb is started on it). -->
+    <jaer.xvfb.display>99</jaer.xvfb.display>
   </properties>
 
   <dependencies>
@@ -45,6 +51,12 @@
       <groupId>com.github.luben</groupId>
       <artifactId>zstd-jni</artifactId>
       <version>${zstd.version}</version>
+    </dependency>
+    <dependency>
+      <!-- LZ4 blocks that depend on the previous block (DV writes such frames; lz4-java cannot read them) -->
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-compress</artifactId>
+      <version>${commons-compress.version}</version>
     </dependency>
     <dependency>
       <groupId>org.usb4java</groupId>
@@ -88,7 +100,7 @@
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
-        <version>3.5.2</version>
+        <version>${surefire.version}</version>
         <configuration>
           <trimStackTrace>false</trimStackTrace>
           <argLine>-Xmx2g</argLine>
@@ -98,6 +110,35 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
         <version>3.4.2</version>
+        <configuration>
+          <!-- The jAER stand-in (src/jaer-api/java) is compile/test-only: keep it out of every jar
+               (jar and test-jar goals alike). JarContentsIT fails the build if it ever leaks in. -->
+          <excludes>
+            <exclude>net/**</exclude>
+            <exclude>eu/**</exclude>
+          </excludes>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <version>${surefire.version}</version>
+        <configuration>
+          <trimStackTrace>false</trimStackTrace>
+          <argLine>-Xmx2g</argLine>
+          <systemPropertyVariables>
+            <steadicam.buildDir>${project.build.directory}</steadicam.buildDir>
+            <steadicam.finalName>${project.build.finalName}</steadicam.finalName>
+          </systemPropertyVariables>
+        </configuration>
+        <executions>
+          <execution>
+            <goals>
+              <goal>integration-test</goal>
+              <goal>verify</goal>
+            </goals>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <!-- target/steadicam.jar: the command-line tool with its libraries. The plain jar stays the
@@ -210,6 +251,236 @@
                 </configuration>
               </execution>
             </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- Default build (no -Djaer.home): compile and unit-test the jAER filter against the stand-in.
+         Needs no jAER, no JDK 21 and no display. -->
+    <profile>
+      <id>jaer-standin</id>
+      <activation>
+        <property>
+          <name>!jaer.home</name>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>build-helper-maven-plugin</artifactId>
+            <version>3.6.0</version>
+            <executions>
+              <execution>
+                <id>add-jaer-standin</id>
+                <phase>generate-sources</phase>
+                <goals>
+                  <goal>add-source</goal>
+                </goals>
+                <configuration>
+                  <sources>
+                    <source>${jaer.standin.dir}</source>
+                  </sources>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+
+    <!-- mvn verify -Djaer.home=DIR : build and test against a real installed jAER 3.3
+         (DIR/dist/jAER.jar, DIR/jars/*.jar, DIR/lib/*.jar) instead of the stand-in; needs JDK 21+
+         and an X display (Xvfb is started on :${jaer.xvfb.display} when DISPLAY is unset). -->
+    <profile>
+      <id>jaer-real</id>
+      <activation>
+        <property>
+          <name>jaer.home</name>
+        </property>
+      </activation>
+      <dependencies>
+        <!-- Compiling needs only jAER.jar (+ JOGL, already provided). The rest of the installation
+             is added to the test class path below. -->
+        <dependency>
+          <groupId>net.sf.jaer</groupId>
+          <artifactId>jaer</artifactId>
+          <version>installed</version>
+          <scope>system</scope>
+          <systemPath>${jaer.home}/dist/jAER.jar</systemPath>
+        </dependency>
+      </dependencies>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-enforcer-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>enforce-real-jaer-prerequisites</id>
+                <phase>validate</phase>
+                <goals>
+                  <goal>enforce</goal>
+                </goals>
+                <configuration>
+                  <rules>
+                    <requireJavaVersion>
+                      <version>[21,)</version>
+                      <message>Building against a real jAER 3.3 (-Djaer.home=${jaer.home}) needs JDK 21 or newer: jAER's class files are Java 21 (version 65). Run Maven with e.g. JAVA_HOME=/usr/lib/jvm/temurin-25-jdk-amd64, or drop -Djaer.home to build against the stand-in.</message>
+                    </requireJavaVersion>
+                    <requireFilesExist>
+                      <files>
+                        <file>${jaer.home}/dist/jAER.jar</file>
+                      </files>
+                      <message>-Djaer.home=${jaer.home} is not an installed jAER: expected ${jaer.home}/dist/jAER.jar (plus ${jaer.home}/jars/*.jar and ${jaer.home}/lib/*.jar).</message>
+                    </requireFilesExist>
+                  </rules>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>build-helper-maven-plugin</artifactId>
+            <version>3.6.0</version>
+            <executions>
+              <execution>
+                <id>add-jaer-integration-tests</id>
+                <phase>generate-test-sources</phase>
+                <goals>
+                  <goal>add-test-source</goal>
+                </goals>
+                <configuration>
+                  <sources>
+                    <source>${project.basedir}/src/jaer-it/java</source>
+                  </sources>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-antrun-plugin</artifactId>
+            <version>3.1.0</version>
+            <executions>
+              <!-- Lists every jar of the installation, comma separated, into ${jaer.runtime.classpath}
+                   for surefire/failsafe additionalClasspathElements. -->
+              <execution>
+                <id>jaer-runtime-classpath</id>
+                <phase>initialize</phase>
+                <goals>
+                  <goal>run</goal>
+                </goals>
+                <configuration>
+                  <exportAntProperties>true</exportAntProperties>
+                  <target>
+                    <pathconvert property="jaer.runtime.classpath" pathsep="," setonempty="true">
+                      <fileset dir="${jaer.home}" includes="jars/*.jar,lib/*.jar" erroronmissingdir="false"/>
+                    </pathconvert>
+                    <echo level="info" message="jAER runtime class path: ${jaer.home}/dist/jAER.jar + ${jaer.home}/jars/*.jar + ${jaer.home}/lib/*.jar"/>
+                  </target>
+                </configuration>
+              </execution>
+              <!-- Real AEChip constructors build an OpenGL canvas and need an X display, even headless.
+                   Use $DISPLAY when set; otherwise start Xvfb on :${jaer.xvfb.display}, with a watchdog
+                   that stops it when this Maven process ends. -->
+              <execution>
+                <id>jaer-test-display</id>
+                <phase>process-test-classes</phase>
+                <goals>
+                  <goal>run</goal>
+                </goals>
+                <configuration>
+                  <exportAntProperties>true</exportAntProperties>
+                  <target>
+                    <property environment="env"/>
+                    <condition property="jaer.need.xvfb">
+                      <not>
+                        <isset property="env.DISPLAY"/>
+                      </not>
+                    </condition>
+                    <condition property="jaer.test.display" value="${env.DISPLAY}" else=":${jaer.xvfb.display}">
+                      <isset property="env.DISPLAY"/>
+                    </condition>
+                    <condition property="jaer.xvfb.found">
+                      <available file="Xvfb" filepath="${env.PATH}"/>
+                    </condition>
+                    <fail message="DISPLAY is not set and Xvfb is not installed; real jAER chips need an X display. Install it with: apt-get install xvfb libgl1-mesa-dri libglx-mesa0 (or set DISPLAY).">
+                      <condition>
+                        <and>
+                          <isset property="jaer.need.xvfb"/>
+                          <not>
+                            <isset property="jaer.xvfb.found"/>
+                          </not>
+                        </and>
+                      </condition>
+                    </fail>
+                    <mkdir dir="${project.build.directory}"/>
+                    <exec executable="sh" spawn="true">
+                      <arg value="-c"/>
+                      <arg value="[ -n &quot;$DISPLAY&quot; ] &amp;&amp; exit 0; [ -e /tmp/.X11-unix/X$1 ] &amp;&amp; exit 0; Xvfb :$1 -screen 0 1280x1024x24 -nolisten tcp &gt;&quot;$2&quot; 2&gt;&amp;1 &amp; x=$!; p=$PPID; while kill -0 $p 2&gt;/dev/null &amp;&amp; kill -0 $x 2&gt;/dev/null; do sleep 1; done; kill $x 2&gt;/dev/null"/>
+                      <arg value="jaer-xvfb"/>
+                      <arg value="${jaer.xvfb.display}"/>
+                      <arg value="${project.build.directory}/xvfb.log"/>
+                    </exec>
+                    <waitfor maxwait="20" maxwaitunit="second" checkevery="200" timeoutproperty="jaer.xvfb.timeout">
+                      <or>
+                        <not>
+                          <isset property="jaer.need.xvfb"/>
+                        </not>
+                        <available file="/tmp/.X11-unix/X${jaer.xvfb.display}"/>
+                      </or>
+                    </waitfor>
+                    <fail if="jaer.xvfb.timeout" message="Xvfb :${jaer.xvfb.display} did not start within 20 s; see ${project.build.directory}/xvfb.log"/>
+                    <echo level="info" message="Tests use DISPLAY=${jaer.test.display}"/>
+                  </target>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED</argLine>
+              <additionalClasspathElements>
+                <additionalClasspathElement>${jaer.runtime.classpath}</additionalClasspathElement>
+              </additionalClasspathElements>
+              <!-- Use the JOGL that ships with the jAER installation (with its natives). -->
+              <classpathDependencyExcludes>
+                <classpathDependencyExclude>org.jogamp.jogl:jogl-all</classpathDependencyExclude>
+                <classpathDependencyExclude>org.jogamp.gluegen:gluegen-rt</classpathDependencyExclude>
+              </classpathDependencyExcludes>
+              <environmentVariables>
+                <DISPLAY>${jaer.test.display}</DISPLAY>
+              </environmentVariables>
+              <!-- Real AEChips start non-daemon threads: do not wait long for the fork to end by itself. -->
+              <forkedProcessExitTimeoutInSeconds>20</forkedProcessExitTimeoutInSeconds>
+            </configuration>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <configuration>
+              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED</argLine>
+              <additionalClasspathElements>
+                <additionalClasspathElement>${jaer.runtime.classpath}</additionalClasspathElement>
+              </additionalClasspathElements>
+              <classpathDependencyExcludes>
+                <classpathDependencyExclude>org.jogamp.jogl:jogl-all</classpathDependencyExclude>
+                <classpathDependencyExclude>org.jogamp.gluegen:gluegen-rt</classpathDependencyExclude>
+              </classpathDependencyExcludes>
+              <environmentVariables>
+                <DISPLAY>${jaer.test.display}</DISPLAY>
+              </environmentVariables>
+              <forkedProcessExitTimeoutInSeconds>20</forkedProcessExitTimeoutInSeconds>
+              <systemPropertyVariables>
+                <steadicam.buildDir>${project.build.directory}</steadicam.buildDir>
+                <steadicam.finalName>${project.build.finalName}</steadicam.finalName>
+                <jaer.standin.dir>${jaer.standin.dir}</jaer.standin.dir>
+              </systemPropertyVariables>
+            </configuration>
           </plugin>
         </plugins>
       </build>

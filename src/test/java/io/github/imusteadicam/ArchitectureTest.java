@@ -23,7 +23,7 @@ class ArchitectureTest {
         try (Stream<Path> files = Files.walk(ROOT.resolve(layer))) {
             for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
                 for (String line : Files.readAllLines(f)) {
-                    String code = line.strip();
+                    String code = line.strip().replaceAll("\"(?:[^\"\\\\]|\\\\.)*\"", "\"\"");
                     if (code.startsWith("*") || code.startsWith("//") || code.startsWith("/*")) {
                         continue;
                     }

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Interoperability check against iniVation's reference library: our writer's AEDAT-4 files must read
+# back in dv-processing 2.0.4 (Python bindings) exactly as in our reader. Needs python3 with venv, JDK 17,
+# Maven, and ../shared/data beside the project. Fails on any difference.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+OUT=target/dv-check
+VENV=target/dv-venv
+mkdir -p "$OUT"
+if [ ! -x "$VENV/bin/python" ]; then
+    python3 -m venv "$VENV"
+fi
+# pinned: the version that wrote shared/data/dv-processing-fixtures (PyPI name dv-processing, module dv_processing)
+"$VENV/bin/pip" install --quiet --disable-pip-version-check "dv-processing==2.0.4"
+
+mvn -q -B test-compile dependency:build-classpath -Dmdep.outputFile="$OUT/classpath.txt" -Dmdep.includeScope=test
+java -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
+    io.github.imusteadicam.io.Aedat4InteropExport "$OUT"
+
+"$VENV/bin/python" tools/check_dv_processing.py "$OUT"/*.json

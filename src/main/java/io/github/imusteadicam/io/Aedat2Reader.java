@@ -1,0 +1,484 @@
+package io.github.imusteadicam.io;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/**
+ * Streaming reader for jAER AEDAT 2.0: '#' header lines, then big-endian records of int32 address and
+ * int32 timestamp (us). Decodes DAVIS addresses (DVS events, 7-word IMU samples; APS and special words
+ * pass through) and DVS128 addresses.
+ *
+ * <p>Coordinates: camera frame x = sizeX-1-rawx, y = sizeY-1-rawy ((0,0) top-left; jAER itself shows
+ * x = sizeX-1-rawx with y up). IMU: raw words / LSB scale in the DAVIS chip axes, no sign flips
+ * ({@link AxisMapping#DAVIS_RAW}); temperature raw/340 + 35 C.
+ *
+ * <p>Timestamps are unsigned 32-bit and unwrapped to a monotonic long by this rule: when the raw value
+ * of a record is smaller than the previous record's by more than 2^31 us it is a wrap (add 2^32);
+ * any other decrease is an error ({@link RecordingFormatException}) unless
+ * {@link ReaderOptions#lenientTimestamps()} is set, in which case the record keeps its smaller time
+ * and is counted in {@link #nonMonotonicTimestamps()}. All record kinds take part in the check.
+ *
+ * <p>IMU samples: seven consecutive words with codes 0..6; the sample takes the timestamp of its code-0
+ * word. A sample interrupted by another record, out of sequence, or cut by the end of the file is
+ * dropped and counted ({@link #droppedIncompleteImuSamples()}, {@link #strayImuWords()}), as jAER does.
+ *
+ * <p>Errors (wrong magic, truncated last record, bad timestamps) are raised after every complete record
+ * before them was delivered: the read that meets one returns what it has, the next read throws.
+ */
+public final class Aedat2Reader implements RecordingReader {
+    public static final String FORMAT = "AEDAT-2.0";
+    public static final String MAGIC = "#!AER-DAT2.0";
+
+    /** The MPU-6150 scales selectable in jAER (ImuGyroScale, ImuAccelScale). */
+    static final int[] GYRO_FULL_SCALES_DEG_PER_S = {250, 500, 1000, 2000};
+    /** LSB per deg/s; the MPU-6150 datasheet value 65.5 for 500 deg/s (jAER's enum says 63.5, a typo). */
+    static final double[] GYRO_LSB_PER_DEG_PER_S = {131.0, 65.5, 32.8, 16.4};
+    static final int[] ACCEL_FULL_SCALES_G = {2, 4, 8, 16};
+    static final double[] ACCEL_LSB_PER_G = {16384.0, 8192.0, 4096.0, 2048.0};
+    static final double DEFAULT_GYRO_LSB_PER_DEG_PER_S = 32.8;
+    static final double DEFAULT_ACCEL_LSB_PER_G = 4096.0;
+    static final double TEMPERATURE_LSB_PER_C = 340.0;
+    static final double TEMPERATURE_OFFSET_C = 35.0;
+
+    static final String KIND_APS = "aps";
+    static final String KIND_SPECIAL = "special";
+
+    private static final long WRAP_US = 1L << 32;
+    private static final long HALF_WRAP_US = 1L << 31;
+    private static final int IMU_BITS = 0x80000C00;
+    private static final int DVS_SPECIAL_BIT = 0x400;
+    private static final int DVS128_SPECIAL_BITS = 0x80008000;
+    private static final int MAX_RUN_BYTES = 1 << 20;
+
+    private static final Pattern GYRO_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuGyroScale\"\\s+value=\"GyroFullScaleDegPerSec(\\d+)\"");
+    private static final Pattern ACCEL_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuAccelScale\"\\s+value=\"ImuAccelScaleG(\\d+)\"");
+    private static final Pattern GYRO_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu3_GYRO_CONFIG\"\\s+value=\"(\\d+)\"");
+    private static final Pattern ACCEL_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu4_ACCEL_CONFIG\"\\s+value=\"(\\d+)\"");
+
+    private final ChannelInput in;
+    private final RecordingInfo info;
+    private final String imuScaleSource;
+    private final int chunkRecords;
+    private final boolean lenient;
+    private final boolean dvs128;
+    private final int xMax;
+    private final int yMax;
+    private final double gyroLsb;
+    private final double accelLsb;
+
+    private long lastRawTs = -1;
+    private long wrapOffsetUs;
+    private final int[] imuRaw = new int[7];
+    private int imuNext;
+    private long imuTsUs;
+    private byte[] runBytes = new byte[256];
+    private int runLen;
+    private String runKind;
+    private long runTsUs;
+    private RecordingFormatException pending;
+    private boolean done;
+
+    private long droppedIncompleteImuSamples;
+    private long strayImuWords;
+    private long nonMonotonicTimestamps;
+    private long timestampWraps;
+
+    private Aedat2Reader(ChannelInput in, ReaderOptions options) throws IOException {
+        this.in = in;
+        this.chunkRecords = options.chunkRecords();
+        this.lenient = options.lenientTimestamps();
+        Path file = in.file;
+        if (in.size() == 0) {
+            throw new RecordingFormatException(file, 0, "empty file (expected an '" + MAGIC + "' header)");
+        }
+        String first = ChannelInput.firstLine(file).trim();
+        if (!first.equals(MAGIC)) {
+            throw new RecordingFormatException(file, 0, "not an AEDAT 2.0 file: first line is '" + abbreviate(first)
+                    + "', expected '" + MAGIC + "'");
+        }
+        List<String> lines = in.readHeaderLines(null);
+        String header = String.join("\n", lines);
+        String chip = null;
+        for (String line : lines) {
+            String l = line.substring(1).trim();
+            if (l.startsWith("AEChip:")) {
+                chip = l.substring("AEChip:".length()).trim();
+                break;
+            }
+        }
+        if (chip == null) {
+            throw new RecordingFormatException(file, 0, "the header has no '# AEChip:' line, so the address layout is unknown");
+        }
+        SensorModel model = SensorModel.byName(chip);
+        if (model == null) {
+            throw new RecordingFormatException(file, 0, "unsupported AEChip '" + chip
+                    + "' (known: DVS128, DAVIS240*, DVS240, DAVIS346*, Davis128, Davis208*, Davis640*)");
+        }
+        dvs128 = model.dvs128Addresses();
+        xMax = model.widthPx() - 1;
+        yMax = model.heightPx() - 1;
+
+        double g = 0;
+        double a = 0;
+        String src = "none (no IMU)";
+        if (model.hasImu()) {
+            Matcher m = GYRO_SCALE.matcher(header);
+            int gi = m.find() ? indexOf(GYRO_FULL_SCALES_DEG_PER_S, Integer.parseInt(m.group(1))) : -1;
+            Matcher ma = ACCEL_SCALE.matcher(header);
+            int ai = ma.find() ? indexOf(ACCEL_FULL_SCALES_G, Integer.parseInt(ma.group(1))) : -1;
+            String gsrc = "header ImuGyroScale";
+            String asrc = "header ImuAccelScale";
+            if (gi < 0) {
+                // the MPU register written by jAER: FS_SEL in bits 4:3
+                Matcher c = GYRO_CONFIG.matcher(header);
+                gi = c.find() ? (Integer.parseInt(c.group(1)) >> 3) & 3 : -1;
+                gsrc = gi < 0 ? "default" : "header imu3_GYRO_CONFIG";
+            }
+            if (ai < 0) {
+                Matcher c = ACCEL_CONFIG.matcher(header);
+                ai = c.find() ? (Integer.parseInt(c.group(1)) >> 3) & 3 : -1;
+                asrc = ai < 0 ? "default" : "header imu4_ACCEL_CONFIG";
+            }
+            g = gi < 0 ? DEFAULT_GYRO_LSB_PER_DEG_PER_S : GYRO_LSB_PER_DEG_PER_S[gi];
+            a = ai < 0 ? DEFAULT_ACCEL_LSB_PER_G : ACCEL_LSB_PER_G[ai];
+            src = "gyro " + g + " LSB/(deg/s) from " + gsrc + ", accel " + a + " LSB/g from " + asrc;
+        }
+        gyroLsb = g;
+        accelLsb = a;
+        imuScaleSource = src;
+        String simpleName = chip.substring(chip.lastIndexOf('.') + 1);
+        info = new RecordingInfo(FORMAT, simpleName, model.widthPx(), model.heightPx(), model.hasImu(),
+                AxisMapping.DAVIS_RAW, g, a, header);
+    }
+
+    public static Aedat2Reader open(Path file) throws IOException {
+        return open(file, ReaderOptions.DEFAULT);
+    }
+
+    public static Aedat2Reader open(Path file, ReaderOptions options) throws IOException {
+        ChannelInput in = new ChannelInput(file, ByteOrder.BIG_ENDIAN);
+        try {
+            return new Aedat2Reader(in, options);
+        } catch (IOException | RuntimeException e) {
+            in.close();
+            throw e;
+        }
+    }
+
+    @Override
+    public RecordingInfo info() {
+        return info;
+    }
+
+    /** Where the IMU scales came from (header entry, MPU register value, or the 1000 deg/s / 8 g default). */
+    public String imuScaleSource() {
+        return imuScaleSource;
+    }
+
+    /** IMU samples dropped because they were interrupted or cut by the end of the file. */
+    public long droppedIncompleteImuSamples() {
+        return droppedIncompleteImuSamples;
+    }
+
+    /** IMU words that did not end up in a complete sample. */
+    public long strayImuWords() {
+        return strayImuWords;
+    }
+
+    /** Backwards timestamp steps accepted in lenient mode. */
+    public long nonMonotonicTimestamps() {
+        return nonMonotonicTimestamps;
+    }
+
+    /** 32-bit timestamp wraps unwrapped so far. */
+    public long timestampWraps() {
+        return timestampWraps;
+    }
+
+    @Override
+    public long position() {
+        return in.offset();
+    }
+
+    @Override
+    public boolean read(RecordingChunk chunk) throws IOException {
+        chunk.clear();
+        if (pending != null) {
+            throw pending;
+        }
+        if (done) {
+            return false;
+        }
+        chunk.events.ensureCapacity(chunkRecords);
+        chunk.imu.ensureCapacity(chunkRecords / 7 + 1);
+        int records = 0;
+        while (records < chunkRecords && pending == null) {
+            if (!in.ensure(8)) {
+                atEnd();
+                break;
+            }
+            records += dvs128 ? decodeDvs128(chunk, chunkRecords - records) : decodeDavis(chunk, chunkRecords - records);
+        }
+        flushRun(chunk);
+        if (chunk.events.size == 0 && chunk.imu.size == 0 && chunk.passThrough.isEmpty()) {
+            if (pending != null) {
+                throw pending;
+            }
+            return false;
+        }
+        return true;
+    }
+
+    private void atEnd() {
+        done = true;
+        if (imuNext != 0) {
+            dropPartialImu();
+        }
+        int rest = in.buf.remaining();
+        if (rest > 0) {
+            pending = new RecordingFormatException(in.file, in.offset(), "truncated record: the file ends " + rest
+                    + " bytes into an 8-byte record");
+        }
+    }
+
+    /** Decodes up to {@code maxRecords} buffered DAVIS records; returns how many were consumed. */
+    private int decodeDavis(RecordingChunk chunk, int maxRecords) {
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        final int start = p;
+        final int end = p + Math.min(b.remaining() >>> 3, maxRecords) * 8;
+        EventBatch ev = chunk.events;
+        final long[] ets = ev.timestampUs;
+        final int[] ex = ev.xPx;
+        final int[] ey = ev.yPx;
+        final byte[] ep = ev.polarity;
+        final byte[] ef = ev.flags;
+        int n = ev.size;
+        final int xm = xMax;
+        final int ym = yMax;
+        long last = lastRawTs;
+        long offset = wrapOffsetUs;
+        for (; p < end; p += 8) {
+            final int a = b.getInt(p);
+            final long u = b.getInt(p + 4) & 0xFFFFFFFFL;
+            if (u < last) {
+                if (last - u > HALF_WRAP_US) {
+                    offset += WRAP_US;
+                    timestampWraps++;
+                } else if (lenient) {
+                    nonMonotonicTimestamps++;
+                } else {
+                    pending = backwards(p, last, u);
+                    break;
+                }
+            }
+            last = u;
+            final long t = offset + u;
+            if ((a & (0x80000000 | DVS_SPECIAL_BIT)) == 0) {
+                if ((imuNext | runLen) != 0) {
+                    interrupt(chunk);
+                }
+                ets[n] = t;
+                ex[n] = xm - ((a >>> 12) & 0x3FF);
+                ey[n] = ym - ((a >>> 22) & 0x1FF);
+                ep[n] = (byte) ((a >>> 11) & 1);
+                ef[n] = 0;
+                n++;
+            } else if ((a & IMU_BITS) == IMU_BITS) {
+                if (runLen != 0) {
+                    flushRun(chunk);
+                }
+                imuWord(chunk.imu, a, t);
+            } else {
+                if (imuNext != 0) {
+                    dropPartialImu();
+                }
+                appendRun(chunk, a < 0 ? KIND_APS : KIND_SPECIAL, t, a, (int) u);
+            }
+        }
+        ev.size = n;
+        lastRawTs = last;
+        wrapOffsetUs = offset;
+        b.position(p);
+        return (p - start) >>> 3;
+    }
+
+    /** DVS128 layout: x bits 1..7, y bits 8..14, bit 0 = 1 means OFF (jAER's DVS128 extractor flips it). */
+    private int decodeDvs128(RecordingChunk chunk, int maxRecords) {
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        final int start = p;
+        final int end = p + Math.min(b.remaining() >>> 3, maxRecords) * 8;
+        EventBatch ev = chunk.events;
+        final long[] ets = ev.timestampUs;
+        final int[] ex = ev.xPx;
+        final int[] ey = ev.yPx;
+        final byte[] ep = ev.polarity;
+        final byte[] ef = ev.flags;
+        int n = ev.size;
+        final int xm = xMax;
+        final int ym = yMax;
+        long last = lastRawTs;
+        long offset = wrapOffsetUs;
+        for (; p < end; p += 8) {
+            final int a = b.getInt(p);
+            final long u = b.getInt(p + 4) & 0xFFFFFFFFL;
+            if (u < last) {
+                if (last - u > HALF_WRAP_US) {
+                    offset += WRAP_US;
+                    timestampWraps++;
+                } else if (lenient) {
+                    nonMonotonicTimestamps++;
+                } else {
+                    pending = backwards(p, last, u);
+                    break;
+                }
+            }
+            last = u;
+            final long t = offset + u;
+            if ((a & DVS128_SPECIAL_BITS) == 0) {
+                if (runLen != 0) {
+                    flushRun(chunk);
+                }
+                ets[n] = t;
+                ex[n] = xm - ((a >>> 1) & 0x7F);
+                ey[n] = ym - ((a >>> 8) & 0x7F);
+                ep[n] = (byte) (~a & 1);
+                ef[n] = 0;
+                n++;
+            } else {
+                appendRun(chunk, KIND_SPECIAL, t, a, (int) u);
+            }
+        }
+        ev.size = n;
+        lastRawTs = last;
+        wrapOffsetUs = offset;
+        b.position(p);
+        return (p - start) >>> 3;
+    }
+
+    private RecordingFormatException backwards(int p, long lastU, long u) {
+        return new RecordingFormatException(in.file, in.offsetOf(p), "timestamp goes backwards from " + lastU + " to " + u
+                + " us (raw 32-bit); a drop of " + (lastU - u) + " us is not a wrap (wraps drop by more than 2^31 us);"
+                + " open with ReaderOptions.lenientTimestamps to accept it");
+    }
+
+    private void interrupt(RecordingChunk chunk) {
+        if (imuNext != 0) {
+            dropPartialImu();
+        }
+        if (runLen != 0) {
+            flushRun(chunk);
+        }
+    }
+
+    private void imuWord(ImuBatch imu, int a, long t) {
+        int code = (a >>> 28) & 7;
+        int v = (short) (a >>> 12);
+        if (code == 0) {
+            if (imuNext != 0) {
+                dropPartialImu();
+            }
+            imuRaw[0] = v;
+            imuTsUs = t;
+            imuNext = 1;
+        } else if (code == imuNext) {
+            imuRaw[code] = v;
+            if (++imuNext == 7) {
+                emitImu(imu);
+                imuNext = 0;
+            }
+        } else {
+            if (imuNext != 0) {
+                dropPartialImu();
+            }
+            strayImuWords++;
+        }
+    }
+
+    private void emitImu(ImuBatch imu) {
+        int i = imu.size;
+        if (i == imu.capacity()) {
+            imu.ensureCapacity(i + 1);
+        }
+        int[] r = imuRaw;
+        imu.timestampUs[i] = imuTsUs;
+        imu.accelXG[i] = (float) (r[0] / accelLsb);
+        imu.accelYG[i] = (float) (r[1] / accelLsb);
+        imu.accelZG[i] = (float) (r[2] / accelLsb);
+        imu.temperatureC[i] = (float) (r[3] / TEMPERATURE_LSB_PER_C + TEMPERATURE_OFFSET_C);
+        imu.gyroXDegPerS[i] = (float) (r[4] / gyroLsb);
+        imu.gyroYDegPerS[i] = (float) (r[5] / gyroLsb);
+        imu.gyroZDegPerS[i] = (float) (r[6] / gyroLsb);
+        imu.size = i + 1;
+    }
+
+    private void dropPartialImu() {
+        strayImuWords += imuNext;
+        droppedIncompleteImuSamples++;
+        imuNext = 0;
+    }
+
+    /** Collects consecutive pass-through records of one kind into one payload (one allocation per run). */
+    private void appendRun(RecordingChunk chunk, String kind, long t, int address, int rawTs) {
+        if (runLen != 0 && (kind != runKind || runLen >= MAX_RUN_BYTES)) {
+            flushRun(chunk);
+        }
+        if (runLen == 0) {
+            runKind = kind;
+            runTsUs = t;
+        }
+        if (runLen + 8 > runBytes.length) {
+            runBytes = Arrays.copyOf(runBytes, runBytes.length * 2);
+        }
+        putIntBE(runBytes, runLen, address);
+        putIntBE(runBytes, runLen + 4, rawTs);
+        runLen += 8;
+    }
+
+    private void flushRun(RecordingChunk chunk) {
+        if (runLen != 0) {
+            chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, runKind, 0, runTsUs, Arrays.copyOf(runBytes, runLen)));
+            runLen = 0;
+        }
+    }
+
+    static void putIntBE(byte[] b, int i, int v) {
+        b[i] = (byte) (v >>> 24);
+        b[i + 1] = (byte) (v >>> 16);
+        b[i + 2] = (byte) (v >>> 8);
+        b[i + 3] = (byte) v;
+    }
+
+    private static int indexOf(int[] values, int v) {
+        for (int i = 0; i < values.length; i++) {
+            if (values[i] == v) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    static String abbreviate(String s) {
+        StringBuilder sb = new StringBuilder();
+        for (int i = 0; i < s.length() && i < 40; i++) {
+            char c = s.charAt(i);
+            sb.append(c >= 32 && c < 127 ? c : '?');
+        }
+        return sb.toString();
+    }
+
+    @Override
+    public void close() throws IOException {
+        in.close();
+    }
+}

@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Reads an AEDAT-4 file with dv-processing (dv.io.MonoCameraRecording) and compares every event, IMU
+sample and trigger with what our Java reader wrote next to it (see Aedat4InteropExport). Frames are
+compared with dv-processing's reading of the reference (original) file when the JSON names one.
+
+usage: check_dv_processing.py EXPECTED.json [EXPECTED.json ...]    exit status 1 on any difference
+"""
+import json
+import sys
+import warnings
+
+import numpy as np
+import dv_processing as dv
+
+
+# an empty CSV (no triggers) is expected, not worth a warning
+warnings.filterwarnings("ignore", message="loadtxt: input contained no data")
+
+
+def read_all(get):
+    out = []
+    while True:
+        item = get()
+        if item is None:
+            return out
+        out.append(item)
+
+
+def first_difference(a, b):
+    idx = np.nonzero(a != b)[0]
+    return int(idx[0]) if len(idx) else -1
+
+
+def check(expected_path):
+    with open(expected_path) as f:
+        exp = json.load(f)
+    problems = []
+    rec = dv.io.MonoCameraRecording(exp["aedat"])
+    name = rec.getCameraName()
+    if name != exp["camera"]:
+        problems.append(f"camera name {name!r}, expected {exp['camera']!r}")
+    res = tuple(rec.getEventResolution())
+    if res != tuple(exp["resolution"]):
+        problems.append(f"event resolution {res}, expected {tuple(exp['resolution'])}")
+
+    # events
+    batches = [b.numpy() for b in read_all(rec.getNextEventBatch)] if rec.isEventStreamAvailable() else []
+    ev = np.concatenate(batches) if batches else np.zeros(0, dtype=[("timestamp", "<i8"), ("x", "<i2"), ("y", "<i2"), ("polarity", "i1")])
+    want = np.loadtxt(exp["events_csv"], delimiter=",", skiprows=1, dtype=np.int64, ndmin=2)
+    if len(ev) != exp["events"] or len(want) != exp["events"]:
+        problems.append(f"events: dv-processing read {len(ev)}, expected {exp['events']} (CSV has {len(want)})")
+    else:
+        for col, field in enumerate(["timestamp", "x", "y", "polarity"]):
+            i = first_difference(ev[field].astype(np.int64), want[:, col])
+            if i >= 0:
+                problems.append(f"events: first {field} difference at event {i}: dv-processing {ev[i]}, ours {want[i]}")
+                break
+
+    # IMU: compare the float32 bit patterns
+    imus = [s for batch in read_all(rec.getNextImuBatch) for s in batch] if rec.isImuStreamAvailable() else []
+    want = np.loadtxt(exp["imu_csv"], delimiter=",", skiprows=1, dtype=np.float64, ndmin=2)
+    if len(imus) != exp["imu"] or len(want) != exp["imu"]:
+        problems.append(f"imu: dv-processing read {len(imus)}, expected {exp['imu']} (CSV has {len(want)})")
+    elif imus:
+        t = np.array([s.timestamp for s in imus], dtype=np.int64)
+        i = first_difference(t, want[:, 0].astype(np.int64))
+        if i >= 0:
+            problems.append(f"imu: first timestamp difference at sample {i}: {t[i]} vs {int(want[i, 0])}")
+        fields = ["temperature", "accelerometerX", "accelerometerY", "accelerometerZ", "gyroscopeX", "gyroscopeY", "gyroscopeZ"]
+        for col, field in enumerate(fields, start=1):
+            got = np.array([getattr(s, field) for s in imus], dtype=np.float32).view(np.int32)
+            i = first_difference(got, want[:, col].astype(np.int64).astype(np.int32))
+            if i >= 0:
+                problems.append(f"imu: first {field} difference at sample {i}: dv-processing "
+                                f"{np.float32(getattr(imus[i], field))}, ours {np.int32(want[i, col]).view(np.float32)}")
+
+    # triggers
+    trig = [s for batch in read_all(rec.getNextTriggerBatch) for s in batch] if rec.isTriggerStreamAvailable() else []
+    want = np.loadtxt(exp["triggers_csv"], delimiter=",", skiprows=1, dtype=np.int64, ndmin=2)
+    if len(trig) != exp["triggers"] or len(want) != exp["triggers"]:
+        problems.append(f"triggers: dv-processing read {len(trig)}, expected {exp['triggers']} (CSV has {len(want)})")
+    elif trig:
+        got = np.array([[s.timestamp, int(s.type)] for s in trig], dtype=np.int64)
+        if not np.array_equal(got, want):
+            i = int(np.nonzero((got != want).any(axis=1))[0][0])
+            problems.append(f"triggers: first difference at trigger {i}: dv-processing {got[i]}, ours {want[i]}")
+
+    # frames: the same as dv-processing reads from the original file
+    frames = read_all(rec.getNextFrame) if rec.isFrameStreamAvailable() else []
+    if len(frames) != exp["frames"]:
+        problems.append(f"frames: dv-processing read {len(frames)}, expected {exp['frames']}")
+    elif exp.get("reference") and frames:
+        ref = dv.io.MonoCameraRecording(exp["reference"])
+        ref_frames = read_all(ref.getNextFrame)
+        if len(ref_frames) != len(frames):
+            problems.append(f"frames: {len(frames)} here, {len(ref_frames)} in the reference")
+        for i, (a, b) in enumerate(zip(frames, ref_frames)):
+            if a.timestamp != b.timestamp or not np.array_equal(a.image, b.image):
+                problems.append(f"frames: frame {i} differs from the reference (t {a.timestamp} vs {b.timestamp})")
+                break
+
+    label = exp["aedat"]
+    summary = (f"{len(ev)} events, {len(imus)} IMU, {len(trig)} triggers, {len(frames)} frames, "
+               f"camera {name} {res[0]}x{res[1]}")
+    if problems:
+        print(f"FAIL {label}: {summary}")
+        for p in problems:
+            print("   ", p)
+        return False
+    print(f"OK   {label}: {summary}, all identical")
+    return True
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__)
+        return 2
+    print(f"dv-processing {dv.__version__}")
+    ok = all([check(p) for p in argv[1:]])
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
