@@ -40,6 +40,20 @@ class RelaxedOrientationTest {
     }
 
     @Test
+    void aSteadyRotationIsNoLongerCompensatedAfterAFewTau() {
+        // The high-pass of a ramp: angle(t) = w tau (1 - exp(-t/tau)) -> w tau, however long the pan goes on.
+        RelaxedOrientation o = new RelaxedOrientation(IntegrationMethod.PER_AXIS, new HighPassRelaxation(100, 100),
+                new SaccadeReset(90));
+        double w = Math.toRadians(20);
+        for (int i = 0; i < 500; i++) { // 5 tau at 1 kHz
+            o.advance(1000, 0, w, 0, 0, w, 0, TMP);
+        }
+        double[] r = new double[3];
+        o.rotationVectorRad(r);
+        assertEquals(w * 0.1 * (1 - Math.exp(-5)), r[1], 1e-3 * w * 0.1);
+    }
+
+    @Test
     void resetFiresWhenAnAngleExceedsTheLimitAndZeroesAll() {
         RelaxedOrientation o = new RelaxedOrientation(IntegrationMethod.QUATERNION,
                 new HighPassRelaxation(Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY), new SaccadeReset(10));

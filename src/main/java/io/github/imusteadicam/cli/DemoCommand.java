@@ -1,0 +1,83 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.imu.GyroCalibration;
+import io.github.imusteadicam.core.kinematics.IntegrationMethod;
+import io.github.imusteadicam.core.warp.EventTiming;
+import io.github.imusteadicam.core.warp.Rounding;
+import io.github.imusteadicam.core.warp.WarpModel;
+import io.github.imusteadicam.eval.SimulatedEvaluation;
+import io.github.imusteadicam.metrics.ResidualStats;
+import io.github.imusteadicam.sim.SimulatedRecording;
+import io.github.imusteadicam.sim.SimulationPresets;
+import java.io.PrintStream;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * The main job on an embedded default: simulate the paper's shaken-camera scene (Fig. 5), calibrate
+ * the gyro while still, stabilize, and print error and sharpness before and after, for this
+ * project's exact pipeline beside the paper's model and jAER's timing.
+ */
+@Command(name = "demo", mixinStandardHelpOptions = true,
+        description = "Simulate the paper's shaken-camera scene, stabilize it and print the measured error and sharpness.")
+public final class DemoCommand implements Callable<Integer> {
+    @Option(names = "--seconds", description = "simulated duration, s (default: ${DEFAULT-VALUE})", defaultValue = "1.0")
+    double seconds;
+
+    @Option(names = "--seed", description = "simulator seed (default: ${DEFAULT-VALUE})", defaultValue = "1")
+    long seed;
+
+    @Option(names = "--tau-ms", description = "high-pass tau for the 'high-pass on' row, ms (default: ${DEFAULT-VALUE})",
+            defaultValue = "1000")
+    double tauMs;
+
+    PrintStream out = System.out;
+
+    @Override
+    public Integer call() {
+        if (!(seconds > 0.05 && seconds <= 60)) {
+            throw new IllegalArgumentException("--seconds must be in (0.05, 60], got " + seconds);
+        }
+        out.printf(Locale.ROOT, "Simulating the paper's Fig. 5: black cross at 50 cm, DAVIS240 with a 6 mm lens, camera shaken "
+                + "at 7 Hz (200 deg/s peak), gyro bias 2 deg/s, %.1f s, seed %d ...%n", seconds, seed);
+        SimulatedRecording rec = SimulationPresets.paperFig5Shake(seed, Math.round(seconds * 1e6)).collect();
+        GyroCalibration cal = SimulatedEvaluation.calibrateWhileStill(rec, 1000);
+        out.println("calibration while still: " + cal.message());
+        double[] b = cal.accepted() ? cal.biasDegPerS() : new double[3];
+        StabilizerConfig exact = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera()))
+                .setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY).setBiasDegPerS(b[0], b[1], b[2]);
+        List<SimulatedEvaluation.Result> rows = new ArrayList<>();
+        rows.add(run("IMU Steadicam (ROTATION, per-event timing, rounding), high-pass off", rec, exact));
+        rows.add(run(String.format(Locale.ROOT, "IMU Steadicam, high-pass on (tau %.0f ms)", tauMs), rec,
+                exact.copy().setTauPanTiltMs(tauMs).setTauRollMs(tauMs)));
+        rows.add(run("paper's model (PAPER, per-axis sums), per-event timing", rec,
+                exact.copy().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS)));
+        rows.add(run("jAER Steadicam's scheme (PAPER, newest sample per 10 ms slice, truncation)", rec,
+                exact.copy().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS)
+                        .setTiming(EventTiming.LATEST_SAMPLE).setRounding(Rounding.TRUNCATE)));
+        out.printf(Locale.ROOT, "%n%d events, %d IMU samples. Residual = |output pixel - ground truth|, px; "
+                + "S_G gain = Gaussian-splat sharpness after / before, 10 ms windows (docs/metrics.md).%n%n",
+                rec.size(), rec.imu.size);
+        out.printf(Locale.ROOT, "%-78s %7s %7s %7s %13s %9s %9s%n", "", "median", "p95", "max", "bias x,y", "S_G gain", "off-array");
+        for (SimulatedEvaluation.Result r : rows) {
+            ResidualStats s = r.quality().residual();
+            out.printf(Locale.ROOT, "%-78s %7.2f %7.2f %7.2f %6.2f,%6.2f %9.3f %8.2f%%%n", r.label(), s.medianPx(), s.p95Px(),
+                    s.maxPx(), s.biasXPx(), s.biasYPx(), r.quality().gaussianGain(), 100 * r.quality().offArrayFraction());
+        }
+        out.printf(Locale.ROOT, "%nSharpness before: S_G %.3f; after (first row): S_G %.3f.%n",
+                rows.get(0).quality().gaussianRaw(), rows.get(0).quality().gaussianStabilized());
+        out.println("With the high-pass on, the reference drifts to the mean orientation by design, so the residual "
+                + "against the start orientation grows while the image stays as sharp.");
+        return 0;
+    }
+
+    private static SimulatedEvaluation.Result run(String label, SimulatedRecording rec, StabilizerConfig cfg) {
+        return SimulatedEvaluation.evaluate(label, rec, cfg, SimulatedEvaluation.DEFAULT_SLICE_US,
+                SimulatedEvaluation.DEFAULT_WINDOW_US);
+    }
+}

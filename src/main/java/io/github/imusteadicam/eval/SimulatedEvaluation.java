@@ -1,0 +1,137 @@
+package io.github.imusteadicam.eval;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.StabilizerStats;
+import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.imu.GyroCalibration;
+import io.github.imusteadicam.core.imu.GyroCalibrator;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.metrics.GaussianSharpness;
+import io.github.imusteadicam.metrics.NearestPixelSharpness;
+import io.github.imusteadicam.metrics.QualityReport;
+import io.github.imusteadicam.metrics.ResidualStats;
+import io.github.imusteadicam.metrics.SharpnessSeries;
+import io.github.imusteadicam.metrics.TimeWindows;
+import io.github.imusteadicam.sim.CameraModel;
+import io.github.imusteadicam.sim.SimulatedRecording;
+import io.github.imusteadicam.sim.StaticMotion;
+import io.github.imusteadicam.sim.SyntheticDavis;
+
+/**
+ * Runs a simulated recording through the stabilizer the way an edge does (slice by slice, the IMU of
+ * each slice fed before its events) and measures the result against the simulator's ground truth.
+ * The demo, the tests and the benchmarks of quality all go through here, so they report the same numbers.
+ */
+public final class SimulatedEvaluation {
+    /** Slice length of the jAER viewer's default playback, us. */
+    public static final long DEFAULT_SLICE_US = 10_000;
+    public static final long DEFAULT_WINDOW_US = 10_000;
+
+    /** One configuration's outcome. */
+    /**
+     * One configuration's outcome: the quality of the rounded output (its residual in {@code quality}),
+     * the residual of the warp before rounding, and the stabilizer's counts.
+     */
+    public record Result(String label, QualityReport quality, ResidualStats subPixelResidual, StabilizerStats stats) {
+        @Override
+        public String toString() {
+            return label + System.lineSeparator() + quality + System.lineSeparator()
+                    + "sub-pixel residual     " + subPixelResidual + System.lineSeparator() + "  " + stats;
+        }
+    }
+
+    private SimulatedEvaluation() {}
+
+    /** The core's geometry of the simulator's camera. */
+    public static CameraGeometry geometryOf(CameraModel m) {
+        return new CameraGeometry(m.widthPx(), m.heightPx(), m.fxPx(), m.fyPx(), m.cxPx(), m.cyPx());
+    }
+
+    /**
+     * The zero-rate calibration a user would take before shaking the camera: {@code samples} IMU samples
+     * of the same simulated IMU (bias, noise) while the camera is still.
+     */
+    public static GyroCalibration calibrateWhileStill(SimulatedRecording rec, int samples) {
+        long durationUs = (long) Math.ceil(samples * 1e6 / rec.config().imuRateHz()) + 1000;
+        SimulatedRecording still = new SyntheticDavis(
+                rec.config().toBuilder().durationUs(durationUs).seed(rec.config().seed() + 1).build(),
+                rec.scene(), StaticMotion.INSTANCE).collect();
+        GyroCalibrator cal = new GyroCalibrator(samples);
+        ImuBatch imu = still.imu;
+        for (int i = 0; i < imu.size && !cal.isComplete(); i++) {
+            cal.add(imu.gyroXDegPerS[i], imu.gyroYDegPerS[i], imu.gyroZDegPerS[i]);
+        }
+        return cal.result();
+    }
+
+    /** Stabilizes {@code rec} with {@code config} in slices of {@code sliceUs} and measures it. */
+    public static Result evaluate(String label, SimulatedRecording rec, StabilizerConfig config, long sliceUs, long windowUs) {
+        // FLAG keeps output index = input index, so every output event meets its own ground truth.
+        StabilizerConfig cfg = config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG);
+        Stabilizer st = new Stabilizer(cfg);
+        EventBatch events = rec.events;
+        ImuBatch imu = rec.imu;
+        int n = events.size;
+        EventBatch slice = new EventBatch(1 << 16);
+        EventBatch out = new EventBatch(1 << 16);
+        int[] outX = new int[n];
+        int[] outY = new int[n];
+        float[] subX = new float[n];
+        float[] subY = new float[n];
+        float[] sliceSubX = new float[1 << 16];
+        float[] sliceSubY = new float[1 << 16];
+        byte[] keep = new byte[n];
+        int imuNext = 0;
+        int e = 0;
+        long t0 = n > 0 ? events.timestampUs[0] : 0;
+        while (e < n) {
+            long sliceEnd = t0 + ((events.timestampUs[e] - t0) / sliceUs + 1) * sliceUs;
+            while (imuNext < imu.size && imu.timestampUs[imuNext] < sliceEnd) {
+                st.addImuSample(imu.timestampUs[imuNext], imu.gyroXDegPerS[imuNext], imu.gyroYDegPerS[imuNext],
+                        imu.gyroZDegPerS[imuNext]);
+                imuNext++;
+            }
+            slice.clear();
+            int first = e;
+            while (e < n && events.timestampUs[e] < sliceEnd) {
+                slice.addFrom(events, e);
+                e++;
+            }
+            if (sliceSubX.length < slice.size) {
+                sliceSubX = new float[slice.size];
+                sliceSubY = new float[slice.size];
+            }
+            st.warpSubPixel(slice, sliceSubX, sliceSubY);
+            st.warp(slice, out);
+            for (int k = 0; k < slice.size; k++) {
+                outX[first + k] = out.xPx[k];
+                outY[first + k] = out.yPx[k];
+                subX[first + k] = sliceSubX[k];
+                subY[first + k] = sliceSubY[k];
+                keep[first + k] = (byte) ((out.flags[k] == 0 && !Double.isNaN(rec.truthXPx[first + k])) ? 1 : 0);
+            }
+        }
+        StabilizerStats stats = st.stats();
+        ResidualStats residual = ResidualStats.compute(outX, outY, rec.truthXPx, rec.truthYPx, n, keep);
+        QualityReport q = measure(residual, events, outX, outY, subX, subY, rec.camera().widthPx(),
+                rec.camera().heightPx(), windowUs, stats.offArray);
+        ResidualStats sub = ResidualStats.compute(subX, subY, rec.truthXPx, rec.truthYPx, n, keep);
+        return new Result(label, q, sub, stats);
+    }
+
+    /** Sharpness before (raw events) and after (sub-pixel for S_G, rounded for S) over the same windows. */
+    static QualityReport measure(ResidualStats residual, EventBatch raw, int[] outX, int[] outY, float[] subX, float[] subY,
+                                 int widthPx, int heightPx, long windowUs, long offArray) {
+        TimeWindows windows = TimeWindows.of(raw.timestampUs, raw.size, windowUs);
+        GaussianSharpness gs = new GaussianSharpness(widthPx, heightPx);
+        SharpnessSeries gRaw = gs.compute(windows, raw.xPx, raw.yPx);
+        SharpnessSeries gOut = gs.compute(windows, subX, subY);
+        NearestPixelSharpness ns = new NearestPixelSharpness(widthPx, heightPx);
+        SharpnessSeries sRaw = ns.compute(windows, raw.xPx, raw.yPx);
+        SharpnessSeries sOut = ns.compute(windows, outX, outY);
+        return QualityReport.of(residual, gRaw, gOut, sRaw, sOut, offArray, raw.size);
+    }
+}
