@@ -26,8 +26,8 @@ class AxisMappingTest {
     }
 
     @Test
-    void dvGyroscopeIsTakenAsCameraFrame() {
-        assertArrayEquals(new double[] {1, 2, 3}, map(AxisMapping.DV_AEDAT4, 1, 2, 3), 0);
+    void dvGyroscopeIsTheChipsAxesLikeTheRawWords() {
+        assertArrayEquals(new double[] {-1, 2, -3}, map(AxisMapping.DV_AEDAT4, 1, 2, 3), 0);
     }
 
     @Test

@@ -110,8 +110,8 @@ class RoundTripTest {
                     "camera-frame component " + k);
         }
         assertArrayEquals(original.imu[6], back3.imu[6]);
-        // the raw DAVIS gx is stored negated in libcaer axes (camera x = -gx)
-        assertEquals(-original.imu[0][0], back3.imu[0][0]);
+        // libcaer stores the chip's axes, as the raw DAVIS words do: no sign change
+        assertEquals(original.imu[0][0], back3.imu[0][0]);
         assertEquals(original.imu[1][0], back3.imu[1][0]);
 
         Path out2 = dir.resolve("back.aedat");

@@ -12,16 +12,18 @@ package io.github.imusteadicam.core.imu;
  *       by the LSB scale: camera = (-gx, +gy, -gz).</li>
  *   <li>{@link #JAER_IMUSAMPLE}: jAER's {@code IMUSample} getters (tilt, pan/yaw, roll), which jAER
  *       has already sign-corrected to describe camera motion: camera = (tilt, pan, roll).</li>
- *   <li>{@link #DV_AEDAT4}: DV / dv-processing gyroscope x/y/z of an AEDAT-4 IMU packet, which
- *       dv-processing treats as the camera frame when no IMU-to-camera calibration is given:
- *       identity. A calibration's rotation, when known, can be given with {@link #of}.</li>
+ *   <li>{@link #DV_AEDAT4}: DV gyroscope x/y/z of an AEDAT-4 (and libcaer AEDAT-3.1) IMU packet
+ *       from a DAVIS: camera = (-gx, +gy, -gz), the chip's axes as in the raw words. The x and y signs
+ *       are measured on a real DAVIS346 recording (only those signs sharpen it); the z sign could not
+ *       be measured there (no roll) and follows the raw words. Other cameras (DVXplorer) may mount
+ *       their IMU differently: give a calibration's rotation with {@link #of}.</li>
  * </ul>
  */
 public final class AxisMapping {
     public static final AxisMapping IDENTITY = new AxisMapping("IDENTITY", 0, 1, 2, 1, 1, 1);
     public static final AxisMapping DAVIS_RAW = new AxisMapping("DAVIS_RAW", 0, 1, 2, -1, 1, -1);
     public static final AxisMapping JAER_IMUSAMPLE = new AxisMapping("JAER_IMUSAMPLE", 0, 1, 2, 1, 1, 1);
-    public static final AxisMapping DV_AEDAT4 = new AxisMapping("DV_AEDAT4", 0, 1, 2, 1, 1, 1);
+    public static final AxisMapping DV_AEDAT4 = new AxisMapping("DV_AEDAT4", 0, 1, 2, -1, 1, -1);
 
     private final String name;
     private final int[] sourceAxis;
