@@ -37,12 +37,16 @@ import org.openjdk.jmh.annotations.Warmup;
 @Fork(value = 3)
 public class WarpBenchmark {
     static final int EVENTS = 1_000_000;
+    static final boolean CENTRAL = Boolean.getBoolean("central");
 
     @Param({"PAPER", "ROTATION"})
     public String model;
 
     @Param({"INTERPOLATED", "LATEST_SAMPLE"})
     public String timing;
+
+    @Param({"0.05"})
+    public double maxTimingErrorPx;
 
     private Stabilizer stabilizer;
     private EventBatch batch;
@@ -56,7 +60,8 @@ public class WarpBenchmark {
                 .setWarpModel(m)
                 .setIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
                 .setTiming(EventTiming.valueOf(timing))
-                .setOffArrayPolicy(OffArrayPolicy.FLAG);
+                .setOffArrayPolicy(OffArrayPolicy.FLAG)
+                .setMaxTimingErrorPx(maxTimingErrorPx);
         stabilizer = new Stabilizer(cfg);
         for (long t = 0; t <= 1_000_000; t += 1000) {
             double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
@@ -65,7 +70,7 @@ public class WarpBenchmark {
         Random rnd = new Random(42);
         batch = new EventBatch(EVENTS);
         for (int i = 0; i < EVENTS; i++) {
-            batch.add(i, rnd.nextInt(240), rnd.nextInt(180), rnd.nextBoolean());
+            batch.add(i, CENTRAL ? 40 + rnd.nextInt(160) : rnd.nextInt(240), CENTRAL ? 30 + rnd.nextInt(120) : rnd.nextInt(180), rnd.nextBoolean());
         }
         pristineX = batch.xPx.clone();
         pristineY = batch.yPx.clone();
@@ -83,4 +88,39 @@ public class WarpBenchmark {
     public int warpInPlace() {
         return stabilizer.warpInPlace(batch);
     }
+
+    /**
+     * For scale: a straightforward per-event interpolated homography (the newest IMU interval's
+     * coefficients, Math.floor rounding, a division and a branch per event), as a first version would
+     * be written. Not the product's code.
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public int naivePerEventHomography() {
+        final long[] ts = batch.timestampUs;
+        final int[] xs = batch.xPx;
+        final int[] ys = batch.yPx;
+        final float[] c = NAIVE_C;
+        final float[] d = NAIVE_D;
+        int off = 0;
+        for (int i = 0; i < EVENTS; i++) {
+            float a = (ts[i] % 1000) * 1e-3f;
+            float x = xs[i];
+            float y = ys[i];
+            float w = (c[6] + a * d[6]) * x + (c[7] + a * d[7]) * y + (c[8] + a * d[8]);
+            int u = (int) Math.floor(((c[0] + a * d[0]) * x + (c[1] + a * d[1]) * y + (c[2] + a * d[2])) / w + 0.5);
+            int v = (int) Math.floor(((c[3] + a * d[3]) * x + (c[4] + a * d[4]) * y + (c[5] + a * d[5])) / w + 0.5);
+            if (u < 0 || v < 0 || u >= 240 || v >= 180) {
+                batch.flags[i] = 1;
+                off++;
+            } else {
+                batch.xPx[i] = u;
+                batch.yPx[i] = v;
+            }
+        }
+        return off;
+    }
+
+    private static final float[] NAIVE_C = {1.01f, -0.01f, 2.5f, 0.01f, 0.99f, -1.5f, 1e-5f, -1e-5f, 1f};
+    private static final float[] NAIVE_D = {1e-4f, 1e-4f, 0.5f, -1e-4f, 1e-4f, 0.4f, 1e-7f, 1e-7f, 1e-6f};
 }

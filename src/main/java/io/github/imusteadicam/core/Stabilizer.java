@@ -35,6 +35,7 @@ public final class Stabilizer {
     private RelaxedOrientation orientation;
     private TransformTrack track;
     private final TransformSegment segment = new TransformSegment();
+    private final TransformSegment piece = new TransformSegment();
     private final StabilizerStats stats = new StabilizerStats();
 
     private boolean haveImu;
@@ -71,7 +72,7 @@ public final class Stabilizer {
         }
         this.orientation = new RelaxedOrientation(c.integration(),
                 new HighPassRelaxation(c.tauPanTiltMs(), c.tauRollMs()), new SaccadeReset(c.resetLimitDeg()));
-        this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs());
+        this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs(), camera.widthPx(), camera.heightPx());
         reset();
     }
 
@@ -263,25 +264,39 @@ public final class Stabilizer {
         b.size = k;
     }
 
-    /** Splits the batch into runs that share one transform segment and warps each run. */
+    /**
+     * Splits the batch into runs of consecutive events that share one piece of a transform segment
+     * and warps each run. A run ends at the first event outside the piece, so any event order is
+     * handled (time-ordered batches just make longer runs).
+     */
     private int walk(EventBatch in, int mode, int[] outX, int[] outY, byte[] flags, float[] subX, float[] subY) {
         final long[] ts = in.timestampUs;
         final int n = in.size;
         final boolean latest = config.timing() == EventTiming.LATEST_SAMPLE;
         final boolean truncate = config.rounding() == Rounding.TRUNCATE;
         final boolean affine = model == WarpModel.PAPER;
+        final double maxErrorPx = config.maxTimingErrorPx();
         final int w = camera.widthPx();
         final int h = camera.heightPx();
-        int off = 0;
         int i = 0;
+        boolean located = false;
         while (i < n) {
+            final long t = ts[i];
             if (latest) {
                 track.locateNewest(segment);
-            } else {
-                track.locate(ts[i], segment);
+            } else if (!located || !segment.contains(t)) {
+                track.locate(t, segment);
             }
-            final long s0 = segment.startUs;
-            final long s1 = segment.endUs;
+            located = true;
+            // The sub-pixel path interpolates every event exactly; the rounded path holds the
+            // transform over pieces whose error is below maxErrorPx.
+            TransformSegment run = segment;
+            if (mode != MODE_SUBPIXEL) {
+                segment.narrowTo(t, maxErrorPx, piece);
+                run = piece;
+            }
+            final long s0 = run.startUs;
+            final long s1 = run.endUs;
             int j = i + 1;
             while (j < n && ts[j] >= s0 && ts[j] < s1) {
                 j++;
@@ -290,13 +305,18 @@ public final class Stabilizer {
                 EventWarper.warpSubPixel(ts, in.xPx, in.yPx, i, j, segment, subX, subY);
             } else {
                 count(segment.kind, j - i);
-                off += affine
-                        ? EventWarper.warpAffine(ts, in.xPx, in.yPx, i, j, segment, truncate, w, h, outX, outY, flags)
-                        : EventWarper.warpProjective(ts, in.xPx, in.yPx, i, j, segment, truncate, w, h, outX, outY, flags);
+                if (truncate) {
+                    EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run, outX, outY);
+                } else if (affine) {
+                    EventWarper.warpAffine(in.xPx, in.yPx, i, j, run, outX, outY);
+                } else {
+                    EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY);
+                }
             }
             i = j;
         }
-        return off;
+        // One bounds pass over the whole batch: cheaper than one per run.
+        return mode == MODE_SUBPIXEL ? 0 : EventWarper.flagOffArray(0, n, w, h, outX, outY, flags);
     }
 
     private void count(TransformSegment.Kind kind, int n) {

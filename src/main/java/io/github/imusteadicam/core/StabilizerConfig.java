@@ -30,6 +30,7 @@ public final class StabilizerConfig {
     private long maxExtrapolationUs = 5000;
     private long maxImuGapUs = 500_000;
     private int trackCapacity = 8192;
+    private double maxTimingErrorPx = 0.05;
 
     public StabilizerConfig(CameraGeometry camera) {
         setCamera(camera);
@@ -51,6 +52,7 @@ public final class StabilizerConfig {
         c.maxExtrapolationUs = maxExtrapolationUs;
         c.maxImuGapUs = maxImuGapUs;
         c.trackCapacity = trackCapacity;
+        c.maxTimingErrorPx = maxTimingErrorPx;
         return c;
     }
 
@@ -221,6 +223,24 @@ public final class StabilizerConfig {
             throw new IllegalArgumentException("track capacity must be >= 2, got " + n);
         }
         this.trackCapacity = n;
+        return this;
+    }
+
+    public double maxTimingErrorPx() {
+        return maxTimingErrorPx;
+    }
+
+    /**
+     * The largest position error, at the array's corners, allowed for holding the interpolated
+     * transform constant over a short piece of an IMU interval instead of recomputing it for every
+     * event (px, default 0.05). The pieces are as long as this allows; a smaller value makes more,
+     * shorter pieces. Sub-pixel output (warpSubPixel) is always interpolated per event.
+     */
+    public StabilizerConfig setMaxTimingErrorPx(double px) {
+        if (!(px >= 1e-4 && px <= 1)) {
+            throw new IllegalArgumentException("max timing error must be within [0.0001, 1] px, got " + px);
+        }
+        this.maxTimingErrorPx = px;
         return this;
     }
 

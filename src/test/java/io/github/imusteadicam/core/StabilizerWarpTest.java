@@ -157,6 +157,43 @@ class StabilizerWarpTest {
     }
 
     @Test
+    void roundedOutputIsTheRoundedPerEventInterpolationWithinTheTimingErrorBound() {
+        for (WarpModel model : WarpModel.values()) {
+            for (double maxErr : new double[] {0.01, 0.05, 0.2}) {
+                Stabilizer st = new Stabilizer(exact().setWarpModel(model).setMaxTimingErrorPx(maxErr)
+                        .setOffArrayPolicy(OffArrayPolicy.FLAG));
+                // A fast shake: 200 deg/s pan at 7 Hz, tilt and roll.
+                for (long t = 0; t <= 200_000; t += 1000) {
+                    double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
+                    st.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+                }
+                Random rnd = new Random(9);
+                int n = 100_000;
+                EventBatch b = new EventBatch(n);
+                for (int i = 0; i < n; i++) {
+                    b.add(2 * i, rnd.nextInt(240), rnd.nextInt(180), true);
+                }
+                float[] sx = new float[n];
+                float[] sy = new float[n];
+                st.warpSubPixel(b, sx, sy);
+                st.warpInPlace(b);
+                int differ = 0;
+                for (int i = 0; i < n; i++) {
+                    if (b.xPx[i] != (int) Math.floor(sx[i] + 0.5) || b.yPx[i] != (int) Math.floor(sy[i] + 0.5)) {
+                        differ++;
+                        double fx = Math.abs(sx[i] - Math.floor(sx[i]) - 0.5);
+                        double fy = Math.abs(sy[i] - Math.floor(sy[i]) - 0.5);
+                        assertTrue(Math.min(fx, fy) <= maxErr + 1e-3,
+                                model + " event " + i + " differs but is " + Math.min(fx, fy) + " px from a rounding boundary");
+                    }
+                }
+                // Only events within maxErr of a pixel boundary can round differently: at most about 4 maxErr of them.
+                assertTrue(differ <= 4 * maxErr * n + 10, model + " " + maxErr + ": " + differ + " differ");
+            }
+        }
+    }
+
+    @Test
     void offArrayEventsAreDroppedOrFlaggedAndCounted() {
         for (OffArrayPolicy policy : OffArrayPolicy.values()) {
             Stabilizer st = new Stabilizer(exact().setOffArrayPolicy(policy));

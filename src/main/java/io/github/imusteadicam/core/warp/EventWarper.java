@@ -1,41 +1,77 @@
 package io.github.imusteadicam.core.warp;
 
 /**
- * The per-event loops. Each runs over a run of events that share one {@link TransformSegment}, so
- * the coefficients are loop invariants in registers and the body is straight-line arithmetic over
- * primitive arrays: per event, the interpolation factor a from its timestamp, the homography
- * C + a D applied to (x, y), rounding and the on-array test, without branches.
+ * The per-event loops. Each runs over a run of events that share one piece of a
+ * {@link TransformSegment} (see {@link TransformSegment#narrowTo}), so the coefficients are loop
+ * invariants and the body is straight-line float arithmetic over int arrays, which the JIT turns
+ * into SIMD code: the homography applied to (x, y) and rounding. The array-bounds test is a second,
+ * equally simple pass.
  */
 public final class EventWarper {
+    /**
+     * Rounding to the nearest pixel as floor(v + 0.5) without Math.floor, which keeps the loops
+     * vectorizable: shift by a whole number so that the value is positive, truncate, shift back.
+     * Exact for v &gt; -INT_BIAS; anything further out is off the array either way.
+     */
+    static final int INT_BIAS = 4096;
+    static final float ROUND_BIAS = INT_BIAS + 0.5f;
+
     private EventWarper() {}
 
     /**
-     * Affine warp (last homography row 0 0 1) with rounding. Writes outX/outY and flags for
-     * [from, to) and returns how many of them left the {@code widthPx} x {@code heightPx} array.
+     * Affine warp (last homography row 0 0 1) of the run [from, to) with the segment's constant
+     * coefficients {@code c} (a piece from {@link TransformSegment#narrowTo}), rounded to the nearest
+     * pixel. Writes outX/outY; {@link #flagOffArray} sets the flags afterwards, once for a whole batch.
      */
-    public static int warpAffine(long[] tUs, int[] xPx, int[] yPx, int from, int to, TransformSegment s,
-                                 boolean truncate, int widthPx, int heightPx,
-                                 int[] outXPx, int[] outYPx, byte[] flags) {
+    public static void warpAffine(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+                                  int[] outXPx, int[] outYPx) {
         final float[] c = s.c;
-        final float[] d = s.d;
-        final float c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5];
-        final float d0 = d[0], d1 = d[1], d2 = d[2], d3 = d[3], d4 = d[4], d5 = d[5];
-        final long origin = s.originUs;
-        final float inv = s.invSpanPerUs;
-        final float half = truncate ? 0f : 0.5f;
-        final int wMax = widthPx - 1;
-        final int hMax = heightPx - 1;
-        int off = 0;
+        final float c0 = c[0], c1 = c[1], c2 = c[2] + ROUND_BIAS, c3 = c[3], c4 = c[4], c5 = c[5] + ROUND_BIAS;
         for (int i = from; i < to; i++) {
-            float a = (tUs[i] - origin) * inv;
             float x = xPx[i];
             float y = yPx[i];
-            float u = (c0 + a * d0) * x + (c1 + a * d1) * y + (c2 + a * d2);
-            float v = (c3 + a * d3) * x + (c4 + a * d4) * y + (c5 + a * d5);
-            int ui = toPixel(u, half, truncate);
-            int vi = toPixel(v, half, truncate);
-            outXPx[i] = ui;
-            outYPx[i] = vi;
+            outXPx[i] = (int) (c0 * x + c1 * y + c2) - INT_BIAS;
+            outYPx[i] = (int) (c3 * x + c4 * y + c5) - INT_BIAS;
+        }
+    }
+
+    /** Projective warp (full homography) with constant coefficients; as {@link #warpAffine}. */
+    public static void warpProjective(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+                                      int[] outXPx, int[] outYPx) {
+        final float[] c = s.c;
+        final float c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5], c6 = c[6], c7 = c[7], c8 = c[8];
+        for (int i = from; i < to; i++) {
+            float x = xPx[i];
+            float y = yPx[i];
+            float r = 1f / (c6 * x + c7 * y + c8);
+            outXPx[i] = (int) ((c0 * x + c1 * y + c2) * r + ROUND_BIAS) - INT_BIAS;
+            outYPx[i] = (int) ((c3 * x + c4 * y + c5) * r + ROUND_BIAS) - INT_BIAS;
+        }
+    }
+
+    /**
+     * Sets the flags of a run from its output coordinates. A first pass only ORs the bounds tests
+     * together (cheap and vectorizable); most runs have no event off the array, and then the flags
+     * are only cleared.
+     */
+    public static int flagOffArray(int from, int to, int widthPx, int heightPx,
+                                    int[] outXPx, int[] outYPx, byte[] flags) {
+        final int wMax = widthPx - 1;
+        final int hMax = heightPx - 1;
+        int any = 0;
+        for (int i = from; i < to; i++) {
+            int ui = outXPx[i];
+            int vi = outYPx[i];
+            any |= ui | vi | (wMax - ui) | (hMax - vi);
+        }
+        if (any >= 0) {
+            java.util.Arrays.fill(flags, from, to, (byte) 0);
+            return 0;
+        }
+        int off = 0;
+        for (int i = from; i < to; i++) {
+            int ui = outXPx[i];
+            int vi = outYPx[i];
             int o = (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
             flags[i] = (byte) o;
             off += o;
@@ -43,37 +79,17 @@ public final class EventWarper {
         return off;
     }
 
-    /** Projective warp (full homography) with rounding; as {@link #warpAffine}. */
-    public static int warpProjective(long[] tUs, int[] xPx, int[] yPx, int from, int to, TransformSegment s,
-                                     boolean truncate, int widthPx, int heightPx,
-                                     int[] outXPx, int[] outYPx, byte[] flags) {
+    /** Truncation toward zero (jAER's behaviour), for comparisons only: simple, not tuned. */
+    public static void warpTruncated(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+                                     int[] outXPx, int[] outYPx) {
         final float[] c = s.c;
-        final float[] d = s.d;
-        final float c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5], c6 = c[6], c7 = c[7], c8 = c[8];
-        final float d0 = d[0], d1 = d[1], d2 = d[2], d3 = d[3], d4 = d[4], d5 = d[5], d6 = d[6], d7 = d[7], d8 = d[8];
-        final long origin = s.originUs;
-        final float inv = s.invSpanPerUs;
-        final float half = truncate ? 0f : 0.5f;
-        final int wMax = widthPx - 1;
-        final int hMax = heightPx - 1;
-        int off = 0;
         for (int i = from; i < to; i++) {
-            float a = (tUs[i] - origin) * inv;
             float x = xPx[i];
             float y = yPx[i];
-            float w = (c6 + a * d6) * x + (c7 + a * d7) * y + (c8 + a * d8);
-            float r = 1f / w;
-            float u = ((c0 + a * d0) * x + (c1 + a * d1) * y + (c2 + a * d2)) * r;
-            float v = ((c3 + a * d3) * x + (c4 + a * d4) * y + (c5 + a * d5)) * r;
-            int ui = toPixel(u, half, truncate);
-            int vi = toPixel(v, half, truncate);
-            outXPx[i] = ui;
-            outYPx[i] = vi;
-            int o = (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
-            flags[i] = (byte) o;
-            off += o;
+            float w = c[6] * x + c[7] * y + c[8];
+            outXPx[i] = (int) ((c[0] * x + c[1] * y + c[2]) / w);
+            outYPx[i] = (int) ((c[3] * x + c[4] * y + c[5]) / w);
         }
-        return off;
     }
 
     /** Sub-pixel warp (no rounding, no array test), for metrics and drawing. */
@@ -93,8 +109,4 @@ public final class EventWarper {
         }
     }
 
-    private static int toPixel(float v, float half, boolean truncate) {
-        // floor(v + 0.5) rounds half up for both signs; truncation is the plain cast.
-        return truncate ? (int) v : (int) Math.floor(v + half);
-    }
 }

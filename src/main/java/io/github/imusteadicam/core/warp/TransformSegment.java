@@ -24,8 +24,14 @@ public final class TransformSegment {
     public float invSpanPerUs;
     public final float[] c = new float[9];
     public final float[] d = new float[9];
+    /**
+     * The largest distance, over the array's corners, that a pixel moves between the start and the
+     * end of this segment (px); 0 for a constant segment. Bounds the error of a constant transform.
+     */
+    public float changePx;
 
     void setConstant(Kind k, long start, long end, float[] src, int off) {
+        changePx = 0;
         kind = k;
         startUs = start;
         endUs = end;
@@ -36,6 +42,7 @@ public final class TransformSegment {
     }
 
     void setIdentity() {
+        changePx = 0;
         kind = Kind.IDENTITY;
         startUs = Long.MIN_VALUE;
         endUs = Long.MAX_VALUE;
@@ -46,6 +53,66 @@ public final class TransformSegment {
         c[4] = 1;
         c[8] = 1;
         java.util.Arrays.fill(d, 0f);
+    }
+
+    /**
+     * Writes into {@code sub} the piece of this segment around {@code tUs} over which the transform may
+     * be held constant with an error of at most {@code maxErrorPx} at the array's corners: the segment is
+     * cut into m equal pieces, m = ceil(changePx / (2 maxErrorPx)), and each piece takes the transform at
+     * its middle. This is what lets the per-event loops run with constant coefficients.
+     */
+    public void narrowTo(long tUs, double maxErrorPx, TransformSegment sub) {
+        // sub.d is left as it is: the constant-coefficient loops never read it.
+        sub.kind = kind;
+        sub.originUs = originUs;
+        sub.invSpanPerUs = 0;
+        sub.changePx = 0;
+        long span = endUs - startUs;
+        if (changePx == 0 || span <= 1 || endUs == Long.MAX_VALUE || startUs == Long.MIN_VALUE) {
+            sub.startUs = startUs;
+            sub.endUs = endUs;
+            System.arraycopy(c, 0, sub.c, 0, 9);
+            return;
+        }
+        long m = Math.min(span, Math.max(1, (long) Math.ceil(changePx / (2 * maxErrorPx))));
+        long k = Math.min(m - 1, Math.max(0, (long) ((double) (tUs - startUs) * m / span)));
+        // Piece k covers [startUs + k*span/m, startUs + (k+1)*span/m) with integer division.
+        while (k > 0 && startUs + k * span / m > tUs) {
+            k--;
+        }
+        while (k < m - 1 && startUs + (k + 1) * span / m <= tUs) {
+            k++;
+        }
+        long a0 = startUs + k * span / m;
+        long a1 = k == m - 1 ? endUs : startUs + (k + 1) * span / m;
+        sub.startUs = a0;
+        sub.endUs = a1;
+        float a = (float) ((0.5 * (a0 + a1 - 1) - originUs) * invSpanPerUs);
+        for (int q = 0; q < 9; q++) {
+            sub.c[q] = c[q] + a * d[q];
+        }
+    }
+
+    /** Sets {@link #changePx} from the coefficients, for the array {@code widthPx} x {@code heightPx}. */
+    void measureChange(int widthPx, int heightPx) {
+        float aEnd = (float) ((endUs - startUs) * (double) invSpanPerUs);
+        float aStart = (float) ((startUs - originUs) * (double) invSpanPerUs);
+        aEnd += aStart;
+        float worst = 0;
+        for (int corner = 0; corner < 4; corner++) {
+            float x = (corner & 1) == 0 ? 0 : widthPx - 1;
+            float y = (corner & 2) == 0 ? 0 : heightPx - 1;
+            float dx = map(0, x, y, aEnd) - map(0, x, y, aStart);
+            float dy = map(3, x, y, aEnd) - map(3, x, y, aStart);
+            worst = Math.max(worst, (float) Math.sqrt(dx * dx + dy * dy));
+        }
+        // Perspective makes the motion slightly non-uniform in time: keep a margin.
+        changePx = Float.isFinite(worst) ? 1.1f * worst : Float.MAX_VALUE;
+    }
+
+    private float map(int row, float x, float y, float a) {
+        float w = (c[6] + a * d[6]) * x + (c[7] + a * d[7]) * y + (c[8] + a * d[8]);
+        return ((c[row] + a * d[row]) * x + (c[row + 1] + a * d[row + 1]) * y + (c[row + 2] + a * d[row + 2])) / w;
     }
 
     /** Whether timestamp {@code tUs} falls in this segment. */

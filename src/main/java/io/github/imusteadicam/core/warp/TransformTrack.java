@@ -22,8 +22,12 @@ public final class TransformTrack {
     private int count;
     private long maxExtrapolationUs;
     private int cursor;
+    private final int widthPx;
+    private final int heightPx;
 
-    public TransformTrack(int capacity, long maxExtrapolationUs) {
+    public TransformTrack(int capacity, long maxExtrapolationUs, int widthPx, int heightPx) {
+        this.widthPx = widthPx;
+        this.heightPx = heightPx;
         if (capacity < 2) {
             throw new IllegalArgumentException("track capacity must be >= 2, got " + capacity);
         }
@@ -126,6 +130,7 @@ public final class TransformTrack {
         seg.invSpanPerUs = (float) (1.0 / (seg.endUs - seg.startUs));
         System.arraycopy(knotH, slot * S, seg.c, 0, S);
         System.arraycopy(intervalD, slot * S, seg.d, 0, S);
+        seg.measureChange(widthPx, heightPx);
     }
 
     /** The newest knot's homography, held over all time: the jAER Steadicam's timing. */
@@ -155,6 +160,7 @@ public final class TransformTrack {
             seg.invSpanPerUs = inv;
             System.arraycopy(knotH, newest * S, seg.c, 0, S);
             System.arraycopy(intervalD, prev * S, seg.d, 0, S);
+            seg.measureChange(widthPx, heightPx);
         } else {
             // Held at the extrapolation limit.
             float a = (float) ((double) maxExtrapolationUs / spanUs);
@@ -163,6 +169,7 @@ public final class TransformTrack {
             seg.endUs = Long.MAX_VALUE;
             seg.originUs = limitUs;
             seg.invSpanPerUs = 0;
+            seg.changePx = 0;
             for (int k = 0; k < S; k++) {
                 seg.c[k] = knotH[newest * S + k] + a * intervalD[prev * S + k];
                 seg.d[k] = 0;
