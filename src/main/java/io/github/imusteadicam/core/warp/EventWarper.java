@@ -22,10 +22,45 @@ public final class EventWarper {
      * Affine warp (last homography row 0 0 1) of the run [from, to) with the segment's constant
      * coefficients {@code c} (a piece from {@link TransformSegment#narrowTo}), rounded to the nearest
      * pixel. Writes outX/outY; {@link #flagOffArray} sets the flags afterwards, once for a whole batch.
+     *
+     * <p>In 16.16 fixed point: integer multiply-adds and an arithmetic shift (which is floor) vectorize
+     * on every JDK, where float-to-int casts do not on JDK 17. Quantizing the coefficients to 2^-16
+     * moves a pixel by at most (|x| + |y| + 1) 2^-17, under 0.01 px on a 640 x 480 array.
      */
     public static void warpAffine(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
                                   int[] outXPx, int[] outYPx) {
         final float[] c = s.c;
+        if (!fitsFixedPoint(c)) {
+            warpAffineFloat(xPx, yPx, from, to, c, outXPx, outYPx);
+            return;
+        }
+        final int k0 = fixed(c[0]), k1 = fixed(c[1]), k2 = fixed(c[2] + 0.5f), k3 = fixed(c[3]), k4 = fixed(c[4]),
+                k5 = fixed(c[5] + 0.5f);
+        for (int i = from; i < to; i++) {
+            int x = xPx[i];
+            int y = yPx[i];
+            outXPx[i] = (k0 * x + k1 * y + k2) >> FIXED_BITS;
+            outYPx[i] = (k3 * x + k4 * y + k5) >> FIXED_BITS;
+        }
+    }
+
+    private static final int FIXED_BITS = 16;
+    private static final float FIXED_ONE = 1 << FIXED_BITS;
+
+    private static int fixed(float v) {
+        return (int) Math.floor(v * (double) FIXED_ONE + 0.5);
+    }
+
+    /**
+     * Whether the coefficients and every product stay inside int range for coordinates within
+     * +-2048 px: |linear terms| &lt; 4 and |offsets| &lt; 8192 px.
+     */
+    private static boolean fitsFixedPoint(float[] c) {
+        return Math.abs(c[0]) < 4 && Math.abs(c[1]) < 4 && Math.abs(c[3]) < 4 && Math.abs(c[4]) < 4
+                && Math.abs(c[2]) < 8192 && Math.abs(c[5]) < 8192;
+    }
+
+    private static void warpAffineFloat(int[] xPx, int[] yPx, int from, int to, float[] c, int[] outXPx, int[] outYPx) {
         final float c0 = c[0], c1 = c[1], c2 = c[2] + ROUND_BIAS, c3 = c[3], c4 = c[4], c5 = c[5] + ROUND_BIAS;
         for (int i = from; i < to; i++) {
             float x = xPx[i];
