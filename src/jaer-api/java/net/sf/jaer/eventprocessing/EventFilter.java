@@ -221,6 +221,13 @@ public abstract class EventFilter implements PropertyChangeListener {
         return prefs.get(prefsKeyHeader() + key, null) != null;
     }
 
+    /**
+     * jAER registers the filter for the viewer's property changes (file open, timestamps reset) when the chip has a
+     * viewer. The stand-in chip never has a viewer, so this does nothing.
+     */
+    protected void maybeAddListeners(AEChip chip) {
+    }
+
     /** jAER's EventFilter reacts to viewer/file events here (only while enabled); the stand-in ignores them. */
     @Override
     public void propertyChange(PropertyChangeEvent evt) {

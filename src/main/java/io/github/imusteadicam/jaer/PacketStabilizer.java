@@ -1,0 +1,439 @@
+package io.github.imusteadicam.jaer;
+
+import eu.seebetter.ini.chips.davis.imu.IMUSample;
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import java.util.Arrays;
+import java.util.Iterator;
+import java.util.Locale;
+import java.util.function.Function;
+import net.sf.jaer.chip.EventExtractor2D;
+import net.sf.jaer.event.ApsDvsEvent;
+import net.sf.jaer.event.ApsDvsEventPacket;
+import net.sf.jaer.event.BasicEvent;
+import net.sf.jaer.event.EventPacket;
+import net.sf.jaer.event.ImuPacket;
+import net.sf.jaer.event.OutputEventIterator;
+
+/**
+ * Drives a core {@link Stabilizer} with jAER packets: IMU samples from ImuPackets (typed path) or from
+ * the IMU events of a mixed ApsDvsEventPacket (legacy path); DVS events copied into an
+ * {@link EventBatch} (y flipped to the core's y-down pixels, timestamps unwrapped), warped, and
+ * written back with recomputed addresses. Applies the off-array policy and the late-event policy on
+ * the jAER events, and resets the stabilizer on a large backward timestamp jump.
+ *
+ * <p>One thread only (jAER's filtering thread). Nothing here allocates per event.
+ */
+@SuppressWarnings({"rawtypes", "unchecked"})
+final class PacketStabilizer {
+    /** Events never step back by more than a DAVIS's few-us disorder: 100 ms back is a rewind or reset. */
+    static final int EVENT_JUMP_US = 100_000;
+    /** IMU packets are re-delivered by AEDAT-4 playback (tens of ms back): only 1 s back is a jump. */
+    static final int IMU_JUMP_US = 1_000_000;
+    /** Bound of the BUFFER policy's memory: the oldest held events go out beyond this count. */
+    static final int MAX_HELD_EVENTS = 1 << 20;
+
+    private final Stabilizer stabilizer;
+    final TimestampUnwrapper eventClock = new TimestampUnwrapper(EVENT_JUMP_US);
+    final TimestampUnwrapper imuClock = new TimestampUnwrapper(IMU_JUMP_US);
+    /** The IMU stream already reset for a jump: the event stream's jump in the same slice is the same one. */
+    private boolean imuJumpedFirst;
+    private boolean eventsJumpedFirst;
+    final ImuPresenceMonitor presence = new ImuPresenceMonitor();
+    private final HeldEvents held = new HeldEvents();
+
+    private final EventBatch batch = new EventBatch(1 << 16);
+    private int[] source = new int[1 << 16];
+    private long[] keepTsUs = new long[1 << 10];
+    private int[] keepSource = new int[1 << 10];
+
+    private int sizeYm1;
+    private EventExtractor2D extractor;
+    private OffArrayPolicy offArrayPolicy = OffArrayPolicy.FLAG;
+    private LateEventPolicy latePolicy = LateEventPolicy.EXTRAPOLATE;
+    private long bufferLimitUs = 100_000;
+
+    long eventsIn;
+    long eventsOut;
+    long offArrayFlagged;
+    long offArrayDropped;
+    long passedThrough;
+    long jumpResets;
+    long imuSamplesIn;
+    boolean noImuDecidedNow;
+
+    PacketStabilizer(Stabilizer stabilizer) {
+        this.stabilizer = stabilizer;
+    }
+
+    Stabilizer stabilizer() {
+        return stabilizer;
+    }
+
+    void setChip(int sizeYPx, EventExtractor2D extractor) {
+        this.sizeYm1 = sizeYPx - 1;
+        this.extractor = extractor;
+    }
+
+    void setPolicies(OffArrayPolicy offArray, LateEventPolicy late, long bufferLimitUs) {
+        this.offArrayPolicy = offArray;
+        this.latePolicy = late;
+        this.bufferLimitUs = bufferLimitUs;
+    }
+
+    int heldEvents() {
+        return held.size();
+    }
+
+    /** Back to the reference: stabilizer, clocks and IMU detection; held events go out unchanged. */
+    void reset() {
+        stabilizer.reset();
+        eventClock.clear();
+        imuClock.clear();
+        imuJumpedFirst = false;
+        eventsJumpedFirst = false;
+        presence.clear();
+        held.markReleaseUnwarped();
+    }
+
+    // ---- IMU --------------------------------------------------------------------------------------
+
+    void addImu(ImuPacket p) {
+        int n = p.getSize();
+        for (int i = 0; i < n; i++) {
+            addImuSample(p.get(i));
+        }
+        eventsJumpedFirst = false;
+    }
+
+    /** Adds one sample (jAER's getters: tilt, pan, roll in deg/s). */
+    void addImuSample(IMUSample s) {
+        imuSamplesIn++;
+        long t = imuClock.unwrap(s.getTimestampUs());
+        if (imuClock.jumped()) {
+            if (eventsJumpedFirst) {
+                t = imuClock.alignTo(eventClock);
+                eventsJumpedFirst = false;
+            } else {
+                jumpReset();
+                eventClock.restartOn(imuClock);
+                imuJumpedFirst = true;
+            }
+        }
+        presence.imuSample();
+        stabilizer.addImuSample(t, s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ());
+    }
+
+    private void jumpReset() {
+        jumpResets++;
+        stabilizer.reset();
+        held.markReleaseUnwarped();
+    }
+
+    /** The unwrapped time of an event whose step was a backward jump. */
+    private long eventJump() {
+        if (imuJumpedFirst) {
+            imuJumpedFirst = false;
+            return eventClock.alignTo(imuClock);
+        }
+        jumpReset();
+        imuClock.restartOn(eventClock);
+        eventsJumpedFirst = true;
+        return eventClock.lastUs();
+    }
+
+    private void addLegacyImu(ApsDvsEventPacket<?> in) {
+        Iterator<?> it = in.fullIterator();
+        while (it.hasNext()) {
+            ApsDvsEvent e = (ApsDvsEvent) it.next();
+            if (e.isImuSample() && e.getImuSample() != null) {
+                addImuSample(e.getImuSample());
+            }
+        }
+        eventsJumpedFirst = false;
+    }
+
+    // ---- events -----------------------------------------------------------------------------------
+
+    /**
+     * Stabilizes one packet. Returns {@code in} (changed in place) or, when events are buffered, the
+     * packet {@code outputFor} gives (the filter's own output packet).
+     */
+    EventPacket<? extends BasicEvent> stabilize(EventPacket<? extends BasicEvent> in,
+            Function<EventPacket<? extends BasicEvent>, EventPacket<? extends BasicEvent>> outputFor) {
+        noImuDecidedNow = false;
+        boolean legacy = in instanceof ApsDvsEventPacket;
+        if (legacy) {
+            addLegacyImu((ApsDvsEventPacket<?>) in);
+        }
+        try {
+            if (latePolicy == LateEventPolicy.BUFFER || held.size() > 0) {
+                return buffered(in, legacy, outputFor, latePolicy != LateEventPolicy.BUFFER);
+            }
+            return inPlace(in, legacy);
+        } finally {
+            imuJumpedFirst = false;
+        }
+    }
+
+    /** Copies the packet's DVS events (not filtered out) into the batch; returns how many. */
+    private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base) {
+        final int size = in.getSize();
+        batch.ensureCapacity(base + size);
+        if (source.length < base + size) {
+            source = Arrays.copyOf(source, Math.max(base + size, source.length * 2));
+        }
+        final BasicEvent[] el = in.getElementData();
+        final long[] ts = batch.timestampUs;
+        final int[] xs = batch.xPx;
+        final int[] ys = batch.yPx;
+        final int[] src = source;
+        final int ym1 = sizeYm1;
+        final TimestampUnwrapper clock = eventClock;
+        int n = base;
+        for (int i = 0; i < size; i++) {
+            BasicEvent e = el[i];
+            if (e.isFilteredOut() || (legacy && !((ApsDvsEvent) e).isDVSEvent())) {
+                continue;
+            }
+            long t = clock.unwrap(e.timestamp);
+            if (clock.jumped()) {
+                t = eventJump();
+            }
+            ts[n] = t;
+            xs[n] = e.x;
+            ys[n] = ym1 - e.y;
+            src[n] = i;
+            n++;
+        }
+        batch.size = n;
+        return n - base;
+    }
+
+    /** Tells the no-IMU detector about the batch's last n events; true when events must pass unchanged. */
+    private boolean passThrough(int n) {
+        if (n > 0 && presence.events(n, batch.timestampUs[batch.size - n], batch.timestampUs[batch.size - 1])) {
+            noImuDecidedNow = true;
+        }
+        return presence.noImu();
+    }
+
+    private EventPacket<? extends BasicEvent> inPlace(EventPacket<? extends BasicEvent> in, boolean legacy) {
+        int n = copyIn(in, legacy, 0);
+        if (n == 0) {
+            return in;
+        }
+        eventsIn += n;
+        if (passThrough(n) || !stabilizer.hasImu()) {
+            passedThrough += n;
+            eventsOut += n;
+            return in;
+        }
+        stabilizer.warpInPlace(batch);
+        final BasicEvent[] el = in.getElementData();
+        final int[] xs = batch.xPx;
+        final int[] ys = batch.yPx;
+        final byte[] flags = batch.flags;
+        final int[] src = source;
+        final int ym1 = sizeYm1;
+        final EventExtractor2D ex = extractor;
+        int off = 0;
+        for (int k = 0; k < n; k++) {
+            BasicEvent e = el[src[k]];
+            if (flags[k] != 0) {
+                e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
+                off++;
+                continue;
+            }
+            short x = (short) xs[k];
+            short y = (short) (ym1 - ys[k]);
+            if (x != e.x || y != e.y) {
+                e.x = x;
+                e.y = y;
+                if (ex != null) {
+                    e.address = ex.getAddressFromCell(x, y, e.getType());
+                }
+            }
+        }
+        if (offArrayPolicy == OffArrayPolicy.DROP) {
+            offArrayDropped += off;
+            if (off > 0) {
+                compactInPlace(in);
+            }
+        } else {
+            offArrayFlagged += off;
+        }
+        eventsOut += n - off;
+        return in;
+    }
+
+    /** Removes the filtered-out events by moving the kept event objects forward (no object is lost). */
+    private static void compactInPlace(EventPacket<? extends BasicEvent> in) {
+        BasicEvent[] el = in.getElementData();
+        int size = in.getSize();
+        int w = 0;
+        for (int r = 0; r < size; r++) {
+            BasicEvent e = el[r];
+            if (!e.isFilteredOut()) {
+                if (w != r) {
+                    BasicEvent tmp = el[w];
+                    el[w] = e;
+                    el[r] = tmp;
+                }
+                w++;
+            }
+        }
+        in.setSize(w);
+    }
+
+    /**
+     * BUFFER policy (or a flush after switching back to EXTRAPOLATE): held events plus this packet's
+     * are released when the IMU covers them (or they are older than the bound), warped, and written
+     * to the output packet; the others are held for the next packet.
+     */
+    private EventPacket<? extends BasicEvent> buffered(EventPacket<? extends BasicEvent> in, boolean legacy,
+            Function<EventPacket<? extends BasicEvent>, EventPacket<? extends BasicEvent>> outputFor, boolean flushAll) {
+        final int h = held.size();
+        final boolean unwarpHeld = held.releaseUnwarpedPending();
+        // candidates: held events first (source -1-j), then the packet's DVS events (source i)
+        batch.ensureCapacity(h);
+        if (source.length < h) {
+            source = Arrays.copyOf(source, Math.max(h, source.length * 2));
+        }
+        int m = 0;
+        if (!unwarpHeld) {
+            for (int j = 0; j < h; j++) {
+                BasicEvent e = held.event(j);
+                batch.timestampUs[m] = held.timestampUs(j);
+                batch.xPx[m] = e.x;
+                batch.yPx[m] = sizeYm1 - e.y;
+                source[m] = -1 - j;
+                m++;
+            }
+        }
+        int n = copyIn(in, legacy, m);
+        eventsIn += n;
+        boolean noImu = passThrough(n);
+        m = batch.size;
+        if (noImu && h == 0) {
+            passedThrough += n;
+            eventsOut += n;
+            return in;
+        }
+
+        // decide: release when covered by IMU, older than the bound, or beyond the memory bound
+        long newestUs = Long.MIN_VALUE;
+        for (int k = 0; k < m; k++) {
+            newestUs = Math.max(newestUs, batch.timestampUs[k]);
+        }
+        long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
+        long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
+        int forced = m - MAX_HELD_EVENTS;
+        if (keepTsUs.length < m) {
+            keepTsUs = new long[Math.max(m, keepTsUs.length * 2)];
+            keepSource = new int[keepTsUs.length];
+        }
+        int r = 0;
+        int q = 0;
+        final long[] ts = batch.timestampUs;
+        final int[] xs = batch.xPx;
+        final int[] ys = batch.yPx;
+        for (int k = 0; k < m; k++) {
+            if (k < forced || ts[k] <= untilUs) {
+                ts[r] = ts[k];
+                xs[r] = xs[k];
+                ys[r] = ys[k];
+                source[r] = source[k];
+                r++;
+            } else {
+                keepTsUs[q] = ts[k];
+                keepSource[q] = source[k];
+                q++;
+            }
+        }
+        batch.size = r;
+        boolean warp = !noImu && stabilizer.hasImu();
+        if (warp) {
+            stabilizer.warpInPlace(batch);
+        } else {
+            Arrays.fill(batch.flags, 0, r, (byte) 0);
+            passedThrough += r;
+        }
+
+        EventPacket<? extends BasicEvent> out = outputFor.apply(in);
+        OutputEventIterator oi = out.outputIterator();
+        held.beginRehold(in);
+        if (unwarpHeld) {
+            for (int j = 0; j < h; j++) {
+                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), held.event(j));
+                eventsOut++;
+            }
+        }
+        int ri = 0;
+        int qi = 0;
+        while (ri < r && source[ri] < 0) {
+            release(oi, held.event(-1 - source[ri]), ri, warp);
+            ri++;
+        }
+        while (qi < q && keepSource[qi] < 0) {
+            held.rehold(held.event(-1 - keepSource[qi]), keepTsUs[qi]);
+            qi++;
+        }
+        final BasicEvent[] el = in.getElementData();
+        final int size = in.getSize();
+        for (int i = 0; i < size; i++) {
+            BasicEvent e = el[i];
+            if (e.isFilteredOut()) {
+                continue;
+            }
+            if (ri < r && source[ri] == i) {
+                release(oi, e, ri, warp);
+                ri++;
+            } else if (qi < q && keepSource[qi] == i) {
+                held.rehold(e, keepTsUs[qi]);
+                qi++;
+            } else {
+                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), e); // legacy IMU/APS events go straight on
+            }
+        }
+        held.endRehold();
+        return out;
+    }
+
+    private void release(OutputEventIterator oi, BasicEvent src, int k, boolean warped) {
+        if (batch.flags[k] != 0) {
+            if (offArrayPolicy == OffArrayPolicy.DROP) {
+                offArrayDropped++;
+                return;
+            }
+            BasicEvent d = (BasicEvent) oi.nextOutput();
+            HeldEvents.copyEvent(d, src);
+            d.setFilteredOut(true);
+            offArrayFlagged++;
+            return;
+        }
+        BasicEvent d = (BasicEvent) oi.nextOutput();
+        HeldEvents.copyEvent(d, src);
+        eventsOut++;
+        if (!warped) {
+            return;
+        }
+        short x = (short) batch.xPx[k];
+        short y = (short) (sizeYm1 - batch.yPx[k]);
+        if (x != d.x || y != d.y) {
+            d.x = x;
+            d.y = y;
+            if (extractor != null) {
+                d.address = extractor.getAddressFromCell(x, y, d.getType());
+            }
+        }
+    }
+
+    String summary() {
+        return String.format(Locale.ROOT,
+                "events in %,d out %,d, off-array %,d flagged %,d dropped, passed through %,d, held %,d; IMU samples %,d; "
+                        + "timestamp jumps %d",
+                eventsIn, eventsOut, offArrayFlagged, offArrayDropped, passedThrough, held.size(), imuSamplesIn, jumpResets);
+    }
+}

@@ -1,0 +1,85 @@
+package io.github.imusteadicam.jaer;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2;
+import com.jogamp.opengl.GLAutoDrawable;
+import com.jogamp.opengl.util.awt.TextRenderer;
+import java.awt.Font;
+
+/**
+ * Draws an {@link OverlaySnapshot} like the paper's Fig. 4: the current transform as a red rectangle
+ * (the array outline mapped through the transform) with blue cross hairs through its centre, and the
+ * status / calibration text. All OpenGL lives here. Tolerates a missing drawable or GL context (tests,
+ * a viewer that is not shown): then it draws nothing.
+ */
+final class TransformOverlay {
+    private TextRenderer text;
+    private boolean textFailed;
+
+    void draw(GLAutoDrawable drawable, OverlaySnapshot s, int sizeXPx, int sizeYPx) {
+        if (drawable == null || s == null || drawable.getGL() == null) {
+            return;
+        }
+        GL2 gl = drawable.getGL().getGL2();
+        if (gl == null) {
+            return;
+        }
+        if (s.stabilizing()) {
+            gl.glLineWidth(2f);
+            gl.glColor3f(1f, 0f, 0f);
+            gl.glBegin(GL.GL_LINE_LOOP);
+            for (int i = 0; i < 4; i++) {
+                gl.glVertex2f(s.cornersXPx()[i], s.cornersYPx()[i]);
+            }
+            gl.glEnd();
+            // cross hairs: along the transformed x axis and perpendicular to it, through the centre
+            float ax = s.axisXPx() - s.centreXPx();
+            float ay = s.axisYPx() - s.centreYPx();
+            float scale = 0.5f;
+            gl.glColor3f(0f, 0.4f, 1f);
+            gl.glBegin(GL.GL_LINES);
+            gl.glVertex2f(s.centreXPx() - ax * scale, s.centreYPx() - ay * scale);
+            gl.glVertex2f(s.centreXPx() + ax * scale, s.centreYPx() + ay * scale);
+            gl.glVertex2f(s.centreXPx() + ay * scale, s.centreYPx() - ax * scale);
+            gl.glVertex2f(s.centreXPx() - ay * scale, s.centreYPx() + ax * scale);
+            gl.glEnd();
+        }
+        drawText(drawable, s, sizeXPx, sizeYPx);
+    }
+
+    private void drawText(GLAutoDrawable drawable, OverlaySnapshot s, int sizeXPx, int sizeYPx) {
+        if (textFailed || s.lines().length == 0) {
+            return;
+        }
+        try {
+            if (text == null) {
+                text = new TextRenderer(new Font("SansSerif", Font.PLAIN, 24), true, true);
+            }
+            // Text is drawn in chip pixels: scale the 24 pt font down to about 4 % of the array height.
+            float scale = Math.max(0.1f, sizeYPx / 25f / 24f);
+            text.begin3DRendering();
+            text.setColor(1f, 1f, 0.3f, 1f);
+            float y = sizeYPx - 6 * scale * 4;
+            for (String line : s.lines()) {
+                text.draw3D(line, 1f, y, 0f, scale);
+                y -= 26 * scale;
+            }
+            text.end3DRendering();
+        } catch (RuntimeException | LinkageError e) {
+            // No usable AWT/GL font on this display: keep drawing the transform, drop the text.
+            textFailed = true;
+        }
+    }
+
+    /** Frees the text renderer (GL thread). */
+    void dispose() {
+        if (text != null) {
+            try {
+                text.dispose();
+            } catch (RuntimeException e) {
+                // context already gone
+            }
+            text = null;
+        }
+    }
+}
