@@ -5,7 +5,9 @@ package io.github.imusteadicam.jaer;
  * int overflow (about every 35.8 minutes) is just a small positive difference in int arithmetic, so
  * the long value keeps growing. A backward step larger than {@link #jumpThresholdUs()} is reported as
  * a jump (a rewind, a timestamp reset or another file): the caller resets and the timeline restarts
- * at the raw value, or on another clock with {@link #alignTo}.
+ * at the raw value, or on another clock with {@link #alignTo}. A step of more than 2^31 us either way
+ * cannot be told from one the other way (a reset from a raw value in the negative half looks like a
+ * forward step); jAER's timestamp-reset notification covers that case.
  *
  * <p>Pure and allocation-free; one per stream (events, IMU), used from one thread.
  */
