@@ -382,6 +382,30 @@
                   </target>
                 </configuration>
               </execution>
+              <!-- jAER loads filters only from the allowlist inside jAER.jar. For the integration tests that build
+                   the chain from saved settings (FilterChain.contructPreferredFilters), put a copy of jAER's
+                   allowlists plus our filter's name in target/test-classes, which comes before jAER.jar on the
+                   test class path: what `steadicam jaer install` does to an installation. Nothing of jAER is
+                   committed; the copy lives in target/ only. -->
+              <execution>
+                <id>jaer-test-allowlist</id>
+                <phase>process-test-classes</phase>
+                <goals>
+                  <goal>run</goal>
+                </goals>
+                <configuration>
+                  <target>
+                    <unzip src="${jaer.home}/dist/jAER.jar" dest="${project.build.testOutputDirectory}">
+                      <patternset>
+                        <include name="net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter2D.txt"/>
+                        <include name="net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter.txt"/>
+                      </patternset>
+                    </unzip>
+                    <concat append="true" destfile="${project.build.testOutputDirectory}/net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter2D.txt">${line.separator}io.github.imusteadicam.jaer.ImuSteadicam${line.separator}</concat>
+                    <concat append="true" destfile="${project.build.testOutputDirectory}/net/sf/jaer/util/allowed-subclasses/net.sf.jaer.eventprocessing.EventFilter.txt">${line.separator}io.github.imusteadicam.jaer.ImuSteadicam${line.separator}</concat>
+                  </target>
+                </configuration>
+              </execution>
               <!-- Real AEChip constructors build an OpenGL canvas and need an X display, even headless.
                    Use $DISPLAY when set; otherwise start Xvfb on :${jaer.xvfb.display}, with a watchdog
                    that stops it when this Maven process ends. -->
