@@ -177,9 +177,14 @@ final class PacketStabilizer {
         }
     }
 
-    /** Copies the packet's DVS events (not filtered out) into the batch; returns how many. */
+    /** Copies the packet's DVS events (not filtered out) into the batch after {@code base}; returns how many. */
     private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base) {
-        final int size = in.getSize();
+        return copyIn(in, legacy, base, 0, in.getSize());
+    }
+
+    /** As {@link #copyIn(EventPacket, boolean, int)} for the packet's events [from, to). */
+    private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base, int from, int to) {
+        final int size = to - from;
         batch.ensureCapacity(base + size);
         if (source.length < base + size) {
             source = Arrays.copyOf(source, Math.max(base + size, source.length * 2));
@@ -192,7 +197,7 @@ final class PacketStabilizer {
         final int ym1 = sizeYm1;
         final TimestampUnwrapper clock = eventClock;
         int n = base;
-        for (int i = 0; i < size; i++) {
+        for (int i = from; i < to; i++) {
             BasicEvent e = el[i];
             if (e.isFilteredOut() || (legacy && !((ApsDvsEvent) e).isDVSEvent())) {
                 continue;
@@ -219,16 +224,40 @@ final class PacketStabilizer {
         return presence.noImu();
     }
 
+    /**
+     * Events per copy-warp-write round: the second visit of each event object (the write-back) then
+     * finds it still in the CPU cache, and the batch stays small.
+     */
+    static final int CHUNK_EVENTS = 2048;
+
     private EventPacket<? extends BasicEvent> inPlace(EventPacket<? extends BasicEvent> in, boolean legacy) {
-        int n = copyIn(in, legacy, 0);
+        final int size = in.getSize();
+        int off = 0;
+        for (int from = 0; from < size; from += CHUNK_EVENTS) {
+            off += inPlaceChunk(in, legacy, from, Math.min(size, from + CHUNK_EVENTS));
+        }
+        if (offArrayPolicy == OffArrayPolicy.DROP) {
+            offArrayDropped += off;
+            if (off > 0) {
+                compactInPlace(in);
+            }
+        } else {
+            offArrayFlagged += off;
+        }
+        return in;
+    }
+
+    /** Copies, warps and writes back the packet's events [from, to); returns how many left the array. */
+    private int inPlaceChunk(EventPacket<? extends BasicEvent> in, boolean legacy, int from, int to) {
+        int n = copyIn(in, legacy, 0, from, to);
         if (n == 0) {
-            return in;
+            return 0;
         }
         eventsIn += n;
         if (passThrough(n) || !stabilizer.hasImu()) {
             passedThrough += n;
             eventsOut += n;
-            return in;
+            return 0;
         }
         stabilizer.warpInPlace(batch);
         final BasicEvent[] el = in.getElementData();
@@ -256,16 +285,8 @@ final class PacketStabilizer {
                 }
             }
         }
-        if (offArrayPolicy == OffArrayPolicy.DROP) {
-            offArrayDropped += off;
-            if (off > 0) {
-                compactInPlace(in);
-            }
-        } else {
-            offArrayFlagged += off;
-        }
         eventsOut += n - off;
-        return in;
+        return off;
     }
 
     /** Removes the filtered-out events by moving the kept event objects forward (no object is lost). */
