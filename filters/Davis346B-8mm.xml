@@ -25,7 +25,7 @@
               <entry key="ImuSteadicam.imuTimeOffsetMs" value="0.0"/>
               <entry key="ImuSteadicam.axisPreset" value="JAER_IMUSAMPLE"/>
               <entry key="ImuSteadicam.offArrayPolicy" value="FLAG"/>
-              <entry key="ImuSteadicam.lateEvents" value="EXTRAPOLATE"/>
+              <entry key="ImuSteadicam.lateEvents" value="AUTO"/>
               <entry key="ImuSteadicam.bufferLimitMs" value="100.0"/>
               <entry key="ImuSteadicam.calibrationSamples" value="1000"/>
             </map>

@@ -42,8 +42,9 @@ import net.sf.jaer.graphics.FrameAnnotater;
         + "<ul><li>Set <i>lensFocalLengthMm</i> to your lens (the pixel pitch comes from the chip).</li>"
         + "<li>Hold the camera still and press <i>CalibrateGyro</i> once: it measures the gyro's zero-rate offset and"
         + " refuses if the camera moved.</li>"
-        + "<li><i>lateEvents</i>: EXTRAPOLATE adds no latency; BUFFER waits for the IMU (up to one slice of latency) and"
-        + " interpolates every event.</li></ul>"
+        + "<li><i>lateEvents</i>: AUTO (default) adds no latency while the IMU comes first (live cameras, AEDAT-2/3 files)"
+        + " and buffers once the IMU comes after the events (AEDAT-4 files); EXTRAPOLATE never waits; BUFFER always"
+        + " waits for the IMU (up to one slice of latency) and interpolates every event.</li></ul>"
         + "The red rectangle is the camera's current view in the stabilized image; it relaxes back with the tau"
         + " time constants. See docs/jaer.md of the project for every property.</html>")
 public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
@@ -109,7 +110,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         setPropertyTooltip(G_MOTION, "resetTransform", "set the transform back to zero (the view as it is now)");
         setPropertyTooltip(G_EVENTS, "offArrayPolicy", "events warped off the pixel array: FLAG marks them filtered out (later "
                 + "filters skip them), DROP removes them from the output packet; both are counted");
-        setPropertyTooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: EXTRAPOLATE warps them at once with the "
+        setPropertyTooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: AUTO extrapolates while the IMU comes "
+                + "with or before the events and buffers once IMU is seen arriving more than 3 ms after the events it covers "
+                + "(AEDAT-4 playback); EXTRAPOLATE warps them at once with the "
                 + "last IMU interval extrapolated (no added latency, up to 5 ms ahead); BUFFER holds them until the next IMU "
                 + "sample arrives and interpolates (adds up to one time slice of latency, memory bounded)");
         setPropertyTooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");

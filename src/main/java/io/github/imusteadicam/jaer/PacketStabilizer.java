@@ -51,7 +51,16 @@ final class PacketStabilizer {
     private int sizeYm1;
     private EventExtractor2D extractor;
     private OffArrayPolicy offArrayPolicy = OffArrayPolicy.FLAG;
-    private LateEventPolicy latePolicy = LateEventPolicy.EXTRAPOLATE;
+    private LateEventPolicy latePolicy = LateEventPolicy.AUTO;
+    /**
+     * IMU that comes this much later than events it covers means the source delivers IMU after the
+     * events (AEDAT-4 playback); IMU-first sources are late by at most about one IMU interval.
+     */
+    static final long LATE_IMU_US = 3000;
+    /** AUTO has seen late IMU since the last reset. */
+    private boolean imuArrivesLate;
+    /** Unwrapped timestamp of the newest event warped (or passed) so far; Long.MIN_VALUE before any. */
+    private long newestEventUs = Long.MIN_VALUE;
     private long bufferLimitUs = 100_000;
 
     long eventsIn;
@@ -95,6 +104,13 @@ final class PacketStabilizer {
         eventsJumpedFirst = false;
         presence.clear();
         held.markReleaseUnwarped();
+        imuArrivesLate = false;
+        newestEventUs = Long.MIN_VALUE;
+    }
+
+    /** Whether AUTO currently buffers (it has seen IMU arrive after the events it covers). */
+    boolean imuArrivesLate() {
+        return imuArrivesLate;
     }
 
     // ---- IMU --------------------------------------------------------------------------------------
@@ -122,11 +138,15 @@ final class PacketStabilizer {
             }
         }
         presence.imuSample();
-        stabilizer.addImuSample(t, s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ());
+        if (stabilizer.addImuSample(t, s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ())
+                && newestEventUs != Long.MIN_VALUE && t < newestEventUs - LATE_IMU_US) {
+            imuArrivesLate = true;
+        }
     }
 
     private void jumpReset() {
         jumpResets++;
+        newestEventUs = Long.MIN_VALUE; // a new timeline: lateness is judged afresh
         stabilizer.reset();
         held.markReleaseUnwarped();
     }
@@ -168,8 +188,10 @@ final class PacketStabilizer {
             addLegacyImu((ApsDvsEventPacket<?>) in);
         }
         try {
-            if (latePolicy == LateEventPolicy.BUFFER || held.size() > 0) {
-                return buffered(in, legacy, outputFor, latePolicy != LateEventPolicy.BUFFER);
+            boolean buffer = latePolicy == LateEventPolicy.BUFFER
+                    || (latePolicy == LateEventPolicy.AUTO && imuArrivesLate);
+            if (buffer || held.size() > 0) {
+                return buffered(in, legacy, outputFor, !buffer);
             }
             return inPlace(in, legacy);
         } finally {
@@ -213,6 +235,9 @@ final class PacketStabilizer {
             n++;
         }
         batch.size = n;
+        if (n > base) {
+            newestEventUs = Math.max(newestEventUs, ts[n - 1]);
+        }
         return n - base;
     }
 

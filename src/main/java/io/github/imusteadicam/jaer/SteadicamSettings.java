@@ -58,7 +58,7 @@ public final class SteadicamSettings {
     public float imuTimeOffsetMs = 0;
     public AxisPreset axisPreset = AxisPreset.JAER_IMUSAMPLE;
     public OffArrayPolicy offArrayPolicy = OffArrayPolicy.FLAG;
-    public LateEventPolicy lateEvents = LateEventPolicy.EXTRAPOLATE;
+    public LateEventPolicy lateEvents = LateEventPolicy.AUTO;
     public float bufferLimitMs = 100;
     public int calibrationSamples = 1000;
 

@@ -137,6 +137,35 @@ class ImuSteadicamStabilizationTest {
     }
 
     @Test
+    void autoExtrapolatesWhenImuComesFirstAndBuffersWhenItComesAfter() {
+        Result extrapolateFirst = FilterRuns.runFilter(exactFilter(LateEventPolicy.EXTRAPOLATE), chip, packets, Order.IMU_FIRST, 1);
+        ImuSteadicam autoFirstFilter = exactFilter(LateEventPolicy.AUTO);
+        Result autoFirst = FilterRuns.runFilter(autoFirstFilter, chip, packets, Order.IMU_FIRST, 1);
+        assertEquals(extrapolateFirst.events, autoFirst.events, "IMU first: AUTO adds no latency and changes nothing");
+        assertTrue(!autoFirstFilter.engine().imuArrivesLate());
+
+        ImuSteadicam autoAfterFilter = exactFilter(LateEventPolicy.AUTO);
+        Result autoAfter = FilterRuns.runFilter(autoAfterFilter, chip, packets, Order.IMU_AFTER, 1);
+        Result bufferAfter = FilterRuns.runFilter(exactFilter(LateEventPolicy.BUFFER), chip, packets, Order.IMU_AFTER, 1);
+        Result extrapolateAfter = FilterRuns.runFilter(exactFilter(LateEventPolicy.EXTRAPOLATE), chip, packets, Order.IMU_AFTER, 1);
+        assertTrue(autoAfterFilter.engine().imuArrivesLate(), "IMU after the events is detected");
+        double auto = meanResidualPxOfPrefix(autoAfter.events);
+        double buffer = meanResidualPxOfPrefix(bufferAfter.events);
+        double extrapolate = meanResidualPx(extrapolateAfter.events);
+        System.out.printf(Locale.ROOT, "IMU after events: mean residual AUTO %.3f px, BUFFER %.3f px, EXTRAPOLATE %.3f px%n",
+                auto, buffer, extrapolate);
+        assertTrue(auto < 0.5 * extrapolate, auto + " vs " + extrapolate);
+        // Only the first slice, before the lateness is seen, is extrapolated; after it AUTO is BUFFER.
+        long after = rec.events.timestampUs[0] + 20_000;
+        int from = 0;
+        while (rec.events.timestampUs[from] < after) {
+            from++;
+        }
+        int to = Math.min(autoAfter.events.size(), bufferAfter.events.size());
+        assertEquals(bufferAfter.events.subList(from, to), autoAfter.events.subList(from, to));
+    }
+
+    @Test
     void legacyPathEqualsTypedPath() {
         Result typed = FilterRuns.runFilter(exactFilter(LateEventPolicy.EXTRAPOLATE), chip, packets, Order.IMU_FIRST, 1);
         Result legacy = FilterRuns.runFilter(exactFilter(LateEventPolicy.EXTRAPOLATE), chip, packets, Order.LEGACY, 1);
