@@ -6,22 +6,25 @@ import picocli.CommandLine.Command;
 /** The `steadicam` command: stabilize, inspect and report on event-camera recordings. */
 @Command(name = "steadicam", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Gyro-based stabilization of DVS/DAVIS event recordings.",
-        subcommands = {DemoCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {StabilizeCommand.class, InfoCommand.class, DemoCommand.class, CommandLine.HelpCommand.class})
 public final class SteadicamCli implements Runnable {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
     @Override
     public void run() {
-        spec.commandLine().usage(System.out);
+        spec.commandLine().usage(spec.commandLine().getOut());
     }
 
     /** The command line with this project's error handling (exit code 2 for bad input, 1 for failures). */
     public static CommandLine commandLine() {
-        return new CommandLine(new SteadicamCli());
+        CommandLine cl = new CommandLine(new SteadicamCli());
+        ErrorHandling.install(cl);
+        return cl;
     }
 
     public static void main(String[] args) {
+        System.setProperty("java.awt.headless", "true");
         System.exit(commandLine().execute(args));
     }
 }

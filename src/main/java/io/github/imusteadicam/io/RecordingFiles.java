@@ -67,7 +67,7 @@ public final class RecordingFiles {
         }
     }
 
-    static String formatForExtension(Path out) {
+    public static String formatForExtension(Path out) {
         String name = out.getFileName().toString().toLowerCase(Locale.ROOT);
         if (name.endsWith(".aedat")) {
             return AEDAT2;
@@ -82,7 +82,7 @@ public final class RecordingFiles {
                 + "' from its extension (.aedat = AEDAT-2.0, .aedat3 = AEDAT-3.1, .aedat4 = AEDAT-4.0); give a format");
     }
 
-    static String normalizeFormat(String format) {
+    public static String normalizeFormat(String format) {
         String f = format.trim().toLowerCase(Locale.ROOT).replace("-", "").replace("_", "");
         switch (f) {
             case "aedat2.0":

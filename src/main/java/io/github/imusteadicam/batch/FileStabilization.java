@@ -1,0 +1,161 @@
+package io.github.imusteadicam.batch;
+
+import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.imu.GyroCalibration;
+import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.io.RecordingWriter;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.function.Function;
+import java.util.function.LongConsumer;
+
+/**
+ * Stabilizes one recording into one output file, chunk by chunk in bounded memory: an optional first
+ * pass for the calibration segment, then read, feed the IMU, warp, write. The output keeps the IMU and
+ * the pass-through records; it is written to a temporary file beside the output and renamed only when
+ * complete, and deleted on any failure.
+ */
+public final class FileStabilization {
+
+    /**
+     * How to run.
+     *
+     * @param outputFormat a format name for {@link RecordingFiles#create}, or null for the output's extension
+     * @param configFor the stabilizer configuration for the recording's header
+     * @param calibrationSegmentUs {start, end} relative to the first record, or null for none
+     * @param passThroughWithoutImu copy the events unchanged when the recording has no IMU samples
+     * @param holdBack keep events newer than the newest IMU sample until the next chunk (see {@link ChunkStabilizer})
+     * @param progressBytes told the reader's byte position after each chunk, or null
+     */
+    public record Settings(
+            String outputFormat,
+            Function<RecordingInfo, StabilizerConfig> configFor,
+            long[] calibrationSegmentUs,
+            boolean passThroughWithoutImu,
+            boolean holdBack,
+            LongConsumer progressBytes) {}
+
+    private FileStabilization() {}
+
+    public static StabilizationSummary run(Path in, Path out, Settings s)
+            throws IOException, StabilizationRefusedException {
+        long start = System.nanoTime();
+        List<String> notes = new ArrayList<>();
+        String inFormat = RecordingFiles.detectFormat(in);
+        String outFormat = s.outputFormat() != null ? RecordingFiles.normalizeFormat(s.outputFormat())
+                : RecordingFiles.formatForExtension(out);
+        long inBytes = Files.size(in);
+        StabilizerConfig config;
+        try (RecordingReader r = RecordingFiles.open(in)) {
+            RecordingInfo info = r.info();
+            if (info.widthPx() <= 0 || info.heightPx() <= 0) {
+                throw new StabilizationRefusedException(in + ": the recording has no event stream with a sensor size");
+            }
+            if (!info.hasImu() && !s.passThroughWithoutImu()) {
+                throw new StabilizationRefusedException(in + ": the recording has no IMU stream, so there is nothing to "
+                        + "stabilize with; give --pass-through-without-imu to copy its events unchanged");
+            }
+            config = s.configFor().apply(info);
+            if (s.calibrationSegmentUs() != null) {
+                long[] seg = s.calibrationSegmentUs();
+                GyroCalibration cal = SegmentCalibration.measure(r, config.axisMapping(), seg[0], seg[1]);
+                if (!cal.accepted()) {
+                    throw new StabilizationRefusedException(in + String.format(Locale.ROOT,
+                            ": --calibrate-from %.3f:%.3f: ", seg[0] / 1e6, seg[1] / 1e6) + cal.message());
+                }
+                double[] b = cal.biasDegPerS();
+                config.setBiasDegPerS(b[0], b[1], b[2]);
+                notes.add(String.format(Locale.ROOT, "calibration %.3f-%.3f s: %s", seg[0] / 1e6, seg[1] / 1e6, cal.message()));
+            }
+        }
+        Path temp = OutputFiles.createTemp(out);
+        try {
+            StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start);
+            OutputFiles.commit(temp, out);
+            return summary;
+        } catch (IOException | StabilizationRefusedException | RuntimeException | Error e) {
+            OutputFiles.discard(temp, e);
+            throw e;
+        }
+    }
+
+    private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
+            long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
+            throws IOException, StabilizationRefusedException {
+        Stabilizer st = new Stabilizer(config);
+        ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
+        RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+        long readNs = 0;
+        long warpNs = 0;
+        long writeNs = 0;
+        long passThrough = 0;
+        long skipped;
+        try (RecordingReader r = RecordingFiles.open(in)) {
+            RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat);
+            try {
+                while (true) {
+                    long t0 = System.nanoTime();
+                    boolean more = r.read(chunk);
+                    long t1 = System.nanoTime();
+                    readNs += t1 - t0;
+                    if (!more) {
+                        break;
+                    }
+                    RecordingChunk done = feeder.process(chunk);
+                    long t2 = System.nanoTime();
+                    passThrough += done.passThrough.size();
+                    w.write(done);
+                    long t3 = System.nanoTime();
+                    warpNs += t2 - t1;
+                    writeNs += t3 - t2;
+                    if (s.progressBytes() != null) {
+                        s.progressBytes().accept(r.position());
+                    }
+                }
+                long t1 = System.nanoTime();
+                RecordingChunk rest = feeder.flush();
+                long t2 = System.nanoTime();
+                passThrough += rest.passThrough.size();
+                w.write(rest);
+                warpNs += t2 - t1;
+                writeNs += System.nanoTime() - t2;
+            } finally {
+                long t = System.nanoTime();
+                w.close();
+                writeNs += System.nanoTime() - t;
+            }
+            skipped = w.skippedPassThrough();
+            if (r instanceof Aedat2Reader a2 && a2.droppedIncompleteImuSamples() > 0) {
+                notes.add(a2.droppedIncompleteImuSamples() + " incomplete IMU sample(s) dropped by the reader ("
+                        + a2.strayImuWords() + " stray IMU words)");
+            }
+        }
+        if (st.stats().imuUsed == 0) {
+            if (!s.passThroughWithoutImu()) {
+                throw new StabilizationRefusedException(in + ": the recording holds no IMU samples, so there is nothing "
+                        + "to stabilize with; give --pass-through-without-imu to copy its events unchanged");
+            }
+            notes.add("no IMU samples: the events were copied unchanged (--pass-through-without-imu)");
+        }
+        if (skipped > 0) {
+            notes.add(skipped + " pass-through record(s) of " + inFormat + " cannot be written as " + outFormat + " and were left out");
+        }
+        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, copy(st), passThrough - skipped, skipped,
+                readNs, warpNs, writeNs, System.nanoTime() - start, notes);
+    }
+
+    private static io.github.imusteadicam.core.StabilizerStats copy(Stabilizer st) {
+        io.github.imusteadicam.core.StabilizerStats c = new io.github.imusteadicam.core.StabilizerStats();
+        c.add(st.stats());
+        return c;
+    }
+}

@@ -1,0 +1,138 @@
+package io.github.imusteadicam.batch;
+
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.GyroCalibration;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.function.LongConsumer;
+
+/**
+ * One pass over a recording for {@code steadicam info}: counts, time span, IMU rate, gyro statistics in
+ * source and camera axes, and the quietest half second of the gyro with a calibration verdict.
+ * Bounded memory: running statistics, a histogram of IMU intervals, one window of samples.
+ */
+public final class RecordingSurvey {
+    /** Length of the quiet segment looked for, us. */
+    public static final long QUIET_SEGMENT_US = 500_000;
+    private static final long QUIET_STEP_US = 50_000;
+    private static final int DT_BINS = 1 << 17;
+
+    public RecordingInfo info;
+    public long fileBytes;
+    public long events;
+    public long onEvents;
+    public long firstUs = Long.MAX_VALUE;
+    public long lastUs = Long.MIN_VALUE;
+    public long imuSamples;
+    public final Map<String, Long> passThroughByKind = new TreeMap<>();
+    /** Aedat-2 only: IMU samples the reader dropped as incomplete (else 0). */
+    public long droppedImuSamples;
+    public final AxisStatistics[] gyroSource = {new AxisStatistics(), new AxisStatistics(), new AxisStatistics()};
+    public final AxisStatistics[] gyroCamera = {new AxisStatistics(), new AxisStatistics(), new AxisStatistics()};
+    public long quietStartUs;
+    public long quietEndUs;
+    /** Null when the gyro stream is shorter than the quiet segment. */
+    public GyroCalibration quiet;
+    private final long[] dtHistogram = new long[DT_BINS];
+    private long dtOverflow;
+    private long lastImuUs = Long.MIN_VALUE;
+
+    private RecordingSurvey() {}
+
+    public static RecordingSurvey of(Path file, LongConsumer progressBytes) throws IOException {
+        RecordingSurvey s = new RecordingSurvey();
+        s.fileBytes = Files.size(file);
+        QuietestSegment quietest = new QuietestSegment(QUIET_SEGMENT_US, QUIET_STEP_US);
+        try (RecordingReader r = RecordingFiles.open(file)) {
+            s.info = r.info();
+            AxisMapping axes = s.info.gyroAxes();
+            RecordingChunk c = new RecordingChunk(1 << 16, 1024);
+            double[] cam = new double[3];
+            while (r.read(c)) {
+                s.events += c.events.size;
+                for (int i = 0; i < c.events.size; i++) {
+                    s.onEvents += c.events.polarity[i];
+                }
+                if (c.events.size > 0) {
+                    s.span(c.events.timestampUs[0]);
+                    s.span(c.events.timestampUs[c.events.size - 1]);
+                }
+                ImuBatch m = c.imu;
+                for (int i = 0; i < m.size; i++) {
+                    long t = m.timestampUs[i];
+                    s.span(t);
+                    if (s.lastImuUs != Long.MIN_VALUE) {
+                        long dt = t - s.lastImuUs;
+                        if (dt >= 0 && dt < DT_BINS) {
+                            s.dtHistogram[(int) dt]++;
+                        } else {
+                            s.dtOverflow++;
+                        }
+                    }
+                    s.lastImuUs = t;
+                    s.gyroSource[0].add(m.gyroXDegPerS[i]);
+                    s.gyroSource[1].add(m.gyroYDegPerS[i]);
+                    s.gyroSource[2].add(m.gyroZDegPerS[i]);
+                    axes.toCamera(m.gyroXDegPerS[i], m.gyroYDegPerS[i], m.gyroZDegPerS[i], cam);
+                    for (int a = 0; a < 3; a++) {
+                        s.gyroCamera[a].add(cam[a]);
+                    }
+                    quietest.add(t, cam[0], cam[1], cam[2]);
+                }
+                s.imuSamples += m.size;
+                for (RecordingChunk.PassThrough p : c.passThrough) {
+                    s.passThroughByKind.merge(p.kind(), 1L, Long::sum);
+                    s.span(p.timestampUs());
+                }
+                if (progressBytes != null) {
+                    progressBytes.accept(r.position());
+                }
+            }
+            if (r instanceof Aedat2Reader a2) {
+                s.droppedImuSamples = a2.droppedIncompleteImuSamples();
+            }
+        }
+        s.quiet = quietest.verdict();
+        s.quietStartUs = quietest.startUs();
+        s.quietEndUs = quietest.endUs();
+        return s;
+    }
+
+    private void span(long t) {
+        firstUs = Math.min(firstUs, t);
+        lastUs = Math.max(lastUs, t);
+    }
+
+    public double durationS() {
+        return lastUs < firstUs ? 0 : (lastUs - firstUs) / 1e6;
+    }
+
+    /** Median interval between IMU samples, us (NaN below 2 samples); exact below 131 ms. */
+    public double medianImuDtUs() {
+        long n = dtOverflow;
+        for (long v : dtHistogram) {
+            n += v;
+        }
+        if (n == 0) {
+            return Double.NaN;
+        }
+        long rank = (n + 1) / 2;
+        long c = 0;
+        for (int i = 0; i < DT_BINS; i++) {
+            c += dtHistogram[i];
+            if (c >= rank) {
+                return i;
+            }
+        }
+        return Double.POSITIVE_INFINITY;
+    }
+}

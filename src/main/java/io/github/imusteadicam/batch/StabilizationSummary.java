@@ -1,0 +1,43 @@
+package io.github.imusteadicam.batch;
+
+import io.github.imusteadicam.core.StabilizerStats;
+import java.nio.file.Path;
+import java.util.List;
+
+/**
+ * What one {@code stabilize} run did.
+ *
+ * @param input the input file
+ * @param output the output file (complete when this summary exists)
+ * @param inputFormat format of the input
+ * @param outputFormat format written
+ * @param inputBytes size of the input
+ * @param stats the stabilizer's counts (events in/out, off-array, IMU used, repeated, extrapolated, resets...)
+ * @param passThroughWritten pass-through records (triggers, frames, APS...) written
+ * @param passThroughSkipped pass-through records the output format cannot hold
+ * @param readNs time spent in the reader
+ * @param warpNs time spent feeding the IMU and warping
+ * @param writeNs time spent in the writer (including the final close)
+ * @param totalNs wall time of the whole run, including the calibration pass
+ * @param notes sentences for the user (calibration result, events copied without IMU, dropped IMU samples)
+ */
+public record StabilizationSummary(
+        Path input,
+        Path output,
+        String inputFormat,
+        String outputFormat,
+        long inputBytes,
+        StabilizerStats stats,
+        long passThroughWritten,
+        long passThroughSkipped,
+        long readNs,
+        long warpNs,
+        long writeNs,
+        long totalNs,
+        List<String> notes) {
+
+    /** Input events per second of wall time. */
+    public double eventsPerSecond() {
+        return totalNs == 0 ? 0 : stats.eventsIn * 1e9 / totalNs;
+    }
+}

@@ -1,0 +1,76 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.batch.StabilizationRefusedException;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
+import java.nio.file.NoSuchFileException;
+import picocli.CommandLine;
+
+/**
+ * One line per expected error on stderr, no stack trace (unless --debug), and the exit codes of
+ * {@link ExitCodes}: bad command lines give 2 with a hint to --help, failures give 1.
+ */
+final class ErrorHandling implements CommandLine.IExecutionExceptionHandler, CommandLine.IParameterExceptionHandler {
+
+    static void install(CommandLine cl) {
+        ErrorHandling h = new ErrorHandling();
+        cl.setExecutionExceptionHandler(h);
+        cl.setParameterExceptionHandler(h);
+    }
+
+    @Override
+    public int handleParseException(CommandLine.ParameterException ex, String[] args) {
+        CommandLine cl = ex.getCommandLine();
+        PrintWriter err = cl.getErr();
+        err.println(cl.getCommandSpec().qualifiedName() + ": " + ex.getMessage());
+        CommandLine.UnmatchedArgumentException.printSuggestions(ex, err);
+        err.println("Try '" + cl.getCommandSpec().qualifiedName() + " --help' for more information.");
+        err.flush();
+        return ExitCodes.USAGE;
+    }
+
+    @Override
+    public int handleExecutionException(Exception ex, CommandLine cl, CommandLine.ParseResult parseResult) {
+        PrintWriter err = cl.getErr();
+        boolean debug = parseResult.originalArgs().contains("--debug");
+        int code = exitCodeOf(ex);
+        err.println(cl.getCommandSpec().qualifiedName() + ": " + describe(ex));
+        if (code == ExitCodes.USAGE) {
+            err.println("Try '" + cl.getCommandSpec().qualifiedName() + " --help' for more information.");
+        }
+        if (debug || !isExpected(ex)) {
+            ex.printStackTrace(err);
+        }
+        err.flush();
+        return code;
+    }
+
+    static int exitCodeOf(Throwable ex) {
+        return ex instanceof UsageException || ex instanceof IllegalArgumentException ? ExitCodes.USAGE : ExitCodes.FAILURE;
+    }
+
+    static boolean isExpected(Throwable ex) {
+        return ex instanceof UsageException || ex instanceof IllegalArgumentException || ex instanceof IOException
+                || ex instanceof StabilizationRefusedException;
+    }
+
+    /** A one-line message: RecordingFormatException already names the file and byte offset. */
+    static String describe(Throwable ex) {
+        if (ex instanceof NoSuchFileException e) {
+            return "no such file or folder: " + e.getFile() + (e.getReason() != null ? " (" + e.getReason() + ")" : "");
+        }
+        if (ex instanceof AccessDeniedException e) {
+            return "permission denied: " + e.getFile();
+        }
+        if (ex instanceof FileSystemException e && e.getReason() != null) {
+            return e.getFile() + ": " + e.getReason();
+        }
+        String m = ex.getMessage();
+        if (m == null || m.isBlank()) {
+            return ex.getClass().getSimpleName();
+        }
+        return m;
+    }
+}

@@ -1,0 +1,172 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.StabilizationSummary;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.StabilizerStats;
+import io.github.imusteadicam.io.RecordingInfo;
+import java.io.PrintWriter;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.function.Function;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code steadicam stabilize IN... -o OUT}: stabilize recordings into new files. */
+@Command(name = "stabilize", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Stabilize recordings against camera rotation with their gyro; write new files with the IMU "
+                + "and the other streams kept.",
+                "With one input, -o is the output file (or a folder); with several, -o is a folder and each output is "
+                        + "named IN-stem + suffix + extension. Inputs are never overwritten; outputs appear only when "
+                        + "complete."},
+        sortOptions = false)
+public final class StabilizeCommand implements Callable<Integer> {
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "input recordings (.aedat, .aedat3, .aedat4)")
+    List<Path> inputs;
+
+    @Option(names = {"-o", "--output"}, required = true, paramLabel = "OUT",
+            description = "output file, or folder (several inputs)")
+    Path output;
+
+    @Option(names = "--format", description = "output format AEDAT-2.0, AEDAT-3.1 or AEDAT-4.0 (default: from the output's extension)")
+    String format;
+
+    @Option(names = "--suffix", description = "added to the input's name in folder mode (default: ${DEFAULT-VALUE})",
+            defaultValue = ".stabilized")
+    String suffix;
+
+    @Option(names = {"-j", "--jobs"}, description = "files processed in parallel (default: ${DEFAULT-VALUE})", defaultValue = "1")
+    int jobs;
+
+    @Option(names = "--force", description = "replace existing output files (never an input)")
+    boolean force;
+
+    @Option(names = "--pass-through-without-imu", description = "copy the events unchanged when a recording has no IMU "
+            + "(default: refuse)")
+    boolean passThroughWithoutImu;
+
+    @Option(names = "--hold-back", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "keep events newer than the newest IMU sample until the next chunk, so they are interpolated "
+                    + "rather than extrapolated (default: on)")
+    boolean holdBack;
+
+    @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
+    boolean progress;
+
+    @Option(names = {"-q", "--quiet"}, description = "no progress bar and no summary (errors are still printed)")
+    boolean quiet;
+
+    @Option(names = "--stats", description = "also print the time split (read, warp, write) and the peak heap")
+    boolean stats;
+
+    @Mixin
+    StabilizerOptions stabilizer;
+
+    @Mixin
+    DebugOption debugOption;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (jobs < 1) {
+            throw new UsageException("-j must be at least 1, got " + jobs);
+        }
+        if (stabilizer.calibrateFrom != null && stabilizer.biasDegPerS != null) {
+            throw new UsageException("give either --bias or --calibrate-from, not both");
+        }
+        long[] segment = stabilizer.calibrationSegmentUs();
+        stabilizer.toConfig(240, 180, 18.5, io.github.imusteadicam.core.imu.AxisMapping.IDENTITY); // bad values fail here, before any output
+        List<Path> outputs = OutputPlan.plan(inputs, output, suffix, format, force);
+
+        long[] sizes = new long[inputs.size()];
+        for (int i = 0; i < sizes.length; i++) {
+            sizes[i] = Files.size(inputs.get(i));
+        }
+        boolean showBar = !quiet && (progress || System.console() != null);
+        Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
+        List<StabilizationSummary> done = new ArrayList<>();
+        int failures = 0;
+        long start = System.nanoTime();
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, inputs.size()));
+        try (ProgressBar bar = new ProgressBar(err, sizes, showBar)) {
+            List<Future<StabilizationSummary>> futures = new ArrayList<>();
+            for (int i = 0; i < inputs.size(); i++) {
+                final int k = i;
+                FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
+                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes));
+                futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
+            }
+            for (int i = 0; i < futures.size(); i++) {
+                try {
+                    done.add(futures.get(i).get());
+                    bar.update(i, sizes[i]);
+                } catch (java.util.concurrent.ExecutionException e) {
+                    failures++;
+                    Throwable c = e.getCause();
+                    err.println("steadicam stabilize: " + inputs.get(i) + ": failed, no output written: "
+                            + ErrorHandling.describe(c));
+                    if (spec.commandLine().getParseResult().originalArgs().contains("--debug") || !ErrorHandling.isExpected(c)) {
+                        c.printStackTrace(err);
+                    }
+                }
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+        long totalNs = System.nanoTime() - start;
+        if (!quiet) {
+            for (StabilizationSummary s : done) {
+                out.print(SummaryText.of(s, stats));
+            }
+            out.print(SummaryText.total(done, failures, totalNs));
+            if (stats) {
+                out.printf(Locale.ROOT, "peak heap %.1f MB (sum of the heap pools' peaks), max heap %.0f MB%n",
+                        peakHeapBytes() / 1e6, Runtime.getRuntime().maxMemory() / 1e6);
+            }
+        }
+        out.flush();
+        err.flush();
+        return failures == 0 ? ExitCodes.OK : ExitCodes.FAILURE;
+    }
+
+    private StabilizerConfig configFor(RecordingInfo info) {
+        double pitch = StabilizerOptions.pitchForSize(info.widthPx(), info.heightPx());
+        return stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+    }
+
+    /** Sum of the peak usages of the heap pools: an upper bound of the peak heap in use. */
+    static long peakHeapBytes() {
+        long sum = 0;
+        for (MemoryPoolMXBean p : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (p.getType() == MemoryType.HEAP && p.getPeakUsage() != null) {
+                sum += p.getPeakUsage().getUsed();
+            }
+        }
+        return sum;
+    }
+
+    static StabilizerStats sum(List<StabilizationSummary> list) {
+        StabilizerStats t = new StabilizerStats();
+        for (StabilizationSummary s : list) {
+            t.add(s.stats());
+        }
+        return t;
+    }
+}
