@@ -21,7 +21,14 @@ public final class ChunkStabilizer {
     /** Called after every IMU sample fed, for plots of the applied transform. */
     @FunctionalInterface
     public interface ImuListener {
-        void imuSample(long timestampUs, boolean used, Stabilizer stabilizer);
+        /** The sample as fed (source axes, deg/s), whether it was used, and the stabilizer after it. */
+        void imuSample(long timestampUs, double gxDegPerS, double gyDegPerS, double gzDegPerS, boolean used, Stabilizer stabilizer);
+    }
+
+    /** Called with each batch just before it is warped in place (for measuring the un-rounded warp). */
+    @FunctionalInterface
+    public interface BeforeWarp {
+        void beforeWarp(EventBatch events, Stabilizer stabilizer);
     }
 
     public static final int DEFAULT_MAX_HELD_EVENTS = 1 << 18;
@@ -30,6 +37,7 @@ public final class ChunkStabilizer {
     private final boolean holdBack;
     private final int maxHeldEvents;
     private ImuListener listener;
+    private BeforeWarp beforeWarp;
     private RecordingChunk held = new RecordingChunk(1024, 64);
     private RecordingChunk merged = new RecordingChunk(1024, 64);
     private final List<RecordingChunk.PassThrough> keep = new ArrayList<>();
@@ -46,6 +54,10 @@ public final class ChunkStabilizer {
 
     public void setImuListener(ImuListener l) {
         this.listener = l;
+    }
+
+    public void setBeforeWarp(BeforeWarp b) {
+        this.beforeWarp = b;
     }
 
     public Stabilizer stabilizer() {
@@ -81,7 +93,7 @@ public final class ChunkStabilizer {
         if (cut != Long.MAX_VALUE) {
             splitAfter(work, cut, held);
         }
-        stabilizer.warpInPlace(work.events);
+        warp(work.events);
         return work;
     }
 
@@ -91,8 +103,15 @@ public final class ChunkStabilizer {
         held = merged;
         merged = out;
         held.clear();
-        stabilizer.warpInPlace(out.events);
+        warp(out.events);
         return out;
+    }
+
+    private void warp(EventBatch events) {
+        if (beforeWarp != null) {
+            beforeWarp.beforeWarp(events, stabilizer);
+        }
+        stabilizer.warpInPlace(events);
     }
 
     private void feed(ImuBatch imu) {
@@ -100,7 +119,8 @@ public final class ChunkStabilizer {
             boolean used = stabilizer.addImuSample(imu.timestampUs[i], imu.gyroXDegPerS[i], imu.gyroYDegPerS[i],
                     imu.gyroZDegPerS[i]);
             if (listener != null) {
-                listener.imuSample(imu.timestampUs[i], used, stabilizer);
+                listener.imuSample(imu.timestampUs[i], imu.gyroXDegPerS[i], imu.gyroYDegPerS[i], imu.gyroZDegPerS[i], used,
+                        stabilizer);
             }
         }
     }

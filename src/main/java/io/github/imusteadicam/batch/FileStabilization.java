@@ -57,25 +57,11 @@ public final class FileStabilization {
         StabilizerConfig config;
         try (RecordingReader r = RecordingFiles.open(in)) {
             RecordingInfo info = r.info();
-            if (info.widthPx() <= 0 || info.heightPx() <= 0) {
-                throw new StabilizationRefusedException(in + ": the recording has no event stream with a sensor size");
-            }
-            if (!info.hasImu() && !s.passThroughWithoutImu()) {
-                throw new StabilizationRefusedException(in + ": the recording has no IMU stream, so there is nothing to "
-                        + "stabilize with; give --pass-through-without-imu to copy its events unchanged");
-            }
+            checkStreams(in, info, s.passThroughWithoutImu());
             config = s.configFor().apply(info);
-            if (s.calibrationSegmentUs() != null) {
-                long[] seg = s.calibrationSegmentUs();
-                GyroCalibration cal = SegmentCalibration.measure(r, config.axisMapping(), seg[0], seg[1]);
-                if (!cal.accepted()) {
-                    throw new StabilizationRefusedException(in + String.format(Locale.ROOT,
-                            ": --calibrate-from %.3f:%.3f: ", seg[0] / 1e6, seg[1] / 1e6) + cal.message());
-                }
-                double[] b = cal.biasDegPerS();
-                config.setBiasDegPerS(b[0], b[1], b[2]);
-                notes.add(String.format(Locale.ROOT, "calibration %.3f-%.3f s: %s", seg[0] / 1e6, seg[1] / 1e6, cal.message()));
-            }
+        }
+        if (s.calibrationSegmentUs() != null) {
+            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs()));
         }
         Path temp = OutputFiles.createTemp(out);
         try {
@@ -85,6 +71,39 @@ public final class FileStabilization {
         } catch (IOException | StabilizationRefusedException | RuntimeException | Error e) {
             OutputFiles.discard(temp, e);
             throw e;
+        }
+    }
+
+    /**
+     * The first pass of --calibrate-from: measures the bias over {@code segmentUs} (relative to the first
+     * record) and sets it in {@code config}; returns the calibrator's sentence.
+     *
+     * @throws StabilizationRefusedException with the calibrator's message when the camera moved
+     */
+    public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs)
+            throws IOException, StabilizationRefusedException {
+        GyroCalibration cal;
+        try (RecordingReader r = RecordingFiles.open(in)) {
+            cal = SegmentCalibration.measure(r, config.axisMapping(), segmentUs[0], segmentUs[1]);
+        }
+        String seg = String.format(Locale.ROOT, "--calibrate-from %.3f:%.3f", segmentUs[0] / 1e6, segmentUs[1] / 1e6);
+        if (!cal.accepted()) {
+            throw new StabilizationRefusedException(in + ": " + seg + ": " + cal.message());
+        }
+        double[] b = cal.biasDegPerS();
+        config.setBiasDegPerS(b[0], b[1], b[2]);
+        return seg + ": " + cal.message();
+    }
+
+    /** Refuses a recording without an event stream, or without IMU unless allowed. */
+    public static void checkStreams(Path in, RecordingInfo info, boolean passThroughWithoutImu)
+            throws StabilizationRefusedException {
+        if (info.widthPx() <= 0 || info.heightPx() <= 0) {
+            throw new StabilizationRefusedException(in + ": the recording has no event stream with a sensor size");
+        }
+        if (!info.hasImu() && !passThroughWithoutImu) {
+            throw new StabilizationRefusedException(in + ": the recording has no IMU stream, so there is nothing to "
+                    + "stabilize with; give --pass-through-without-imu to copy its events unchanged");
         }
     }
 

@@ -36,10 +36,17 @@ public final class DemoCommand implements Callable<Integer> {
             defaultValue = "1000")
     double tauMs;
 
+    @Option(names = "--out", paramLabel = "DIR", description = "folder for the report of the simulated recording "
+            + "(default: a new temporary folder)")
+    java.nio.file.Path reportDir;
+
+    @Option(names = "--no-report", description = "only print the table")
+    boolean noReport;
+
     PrintStream out = System.out;
 
     @Override
-    public Integer call() {
+    public Integer call() throws java.io.IOException {
         if (!(seconds > 0.05 && seconds <= 60)) {
             throw new IllegalArgumentException("--seconds must be in (0.05, 60], got " + seconds);
         }
@@ -73,7 +80,30 @@ public final class DemoCommand implements Callable<Integer> {
                 rows.get(0).quality().gaussianRaw(), rows.get(0).quality().gaussianStabilized());
         out.println("With the high-pass on, the reference drifts to the mean orientation by design, so the residual "
                 + "against the start orientation grows while the image stays as sharp.");
+        if (!noReport) {
+            writeReport(rec, exact);
+        }
         return 0;
+    }
+
+    /** The report of the first row's configuration, through the same code as `steadicam report`. */
+    private void writeReport(SimulatedRecording rec, StabilizerConfig config) throws java.io.IOException {
+        if (reportDir != null && java.nio.file.Files.exists(reportDir) && !java.nio.file.Files.isDirectory(reportDir)) {
+            throw new UsageException("--out " + reportDir + " is a file");
+        }
+        java.nio.file.Path dir = reportDir != null ? reportDir : java.nio.file.Files.createTempDirectory("steadicam-demo-");
+        io.github.imusteadicam.report.ReportRecording r;
+        try (io.github.imusteadicam.batch.SimulatedRecordingReader reader =
+                new io.github.imusteadicam.batch.SimulatedRecordingReader(rec, "simulated DAVIS240 (Fig. 5)")) {
+            r = io.github.imusteadicam.report.ReportRecording.collect(reader, config, Long.MIN_VALUE / 4, Long.MAX_VALUE / 4,
+                    Integer.MAX_VALUE, true);
+        }
+        io.github.imusteadicam.report.StabilizationReport.Result res = io.github.imusteadicam.report.StabilizationReport.write(r,
+                new io.github.imusteadicam.report.StabilizationReport.Settings(50_000, null, SimulatedEvaluation.DEFAULT_WINDOW_US,
+                        3, false, "DROP", true), dir, "simulated Fig. 5 shake");
+        out.printf(Locale.ROOT, "%nReport of the simulated recording (first row's settings) written to %s%n", dir.toAbsolutePath());
+        out.printf(Locale.ROOT, "  fastest.png, at.png (raw | stabilized), motion.png (gyro and transform), metrics.json "
+                + "(S_G gain x%.3f)%n", res.quality().gaussianGain());
     }
 
     private static SimulatedEvaluation.Result run(String label, SimulatedRecording rec, StabilizerConfig cfg) {

@@ -1,0 +1,68 @@
+package io.github.imusteadicam.batch;
+
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.sim.CameraModel;
+import io.github.imusteadicam.sim.SimulatedRecording;
+
+/**
+ * A simulated recording in memory served as a {@link RecordingReader}, in 10 ms slices with their IMU
+ * (camera-frame axes), so that the demo's report runs through the same code as a file's.
+ */
+public final class SimulatedRecordingReader implements RecordingReader {
+    public static final String FORMAT = "simulated";
+    private static final long SLICE_US = 10_000;
+
+    private final SimulatedRecording rec;
+    private final RecordingInfo info;
+    private int nextEvent;
+    private int nextImu;
+
+    public SimulatedRecordingReader(SimulatedRecording rec, String sensorName) {
+        this.rec = rec;
+        this.info = infoFor(rec.camera(), sensorName);
+    }
+
+    /** The header a simulated camera would write: its size, an IMU in camera axes, the 1000 deg/s scale. */
+    public static RecordingInfo infoFor(CameraModel camera, String sensorName) {
+        return new RecordingInfo(FORMAT, sensorName, camera.widthPx(), camera.heightPx(), true, AxisMapping.IDENTITY,
+                32.8, 4096.0, "");
+    }
+
+    @Override
+    public RecordingInfo info() {
+        return info;
+    }
+
+    @Override
+    public boolean read(RecordingChunk chunk) {
+        chunk.clear();
+        int ne = rec.events.size;
+        int ni = rec.imu.size;
+        if (nextEvent >= ne && nextImu >= ni) {
+            return false;
+        }
+        long start = Math.min(nextEvent < ne ? rec.events.timestampUs[nextEvent] : Long.MAX_VALUE,
+                nextImu < ni ? rec.imu.timestampUs[nextImu] : Long.MAX_VALUE);
+        long end = start + SLICE_US;
+        while (nextImu < ni && rec.imu.timestampUs[nextImu] < end) {
+            int i = nextImu++;
+            chunk.imu.add(rec.imu.timestampUs[i], rec.imu.gyroXDegPerS[i], rec.imu.gyroYDegPerS[i], rec.imu.gyroZDegPerS[i],
+                    rec.imu.accelXG[i], rec.imu.accelYG[i], rec.imu.accelZG[i], rec.imu.temperatureC[i]);
+        }
+        while (nextEvent < ne && rec.events.timestampUs[nextEvent] < end) {
+            chunk.events.addFrom(rec.events, nextEvent++);
+        }
+        return true;
+    }
+
+    @Override
+    public long position() {
+        return nextEvent;
+    }
+
+    @Override
+    public void close() {}
+}

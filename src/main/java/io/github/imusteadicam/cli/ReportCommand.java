@@ -1,0 +1,101 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.StabilizationRefusedException;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.report.ReportRecording;
+import io.github.imusteadicam.report.StabilizationReport;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code steadicam report IN -o DIR}: pictures and numbers of what stabilization did to a recording. */
+@Command(name = "report", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Stabilize a recording in memory and write before/after event images (fastest motion, --at), "
+                + "a plot of the gyro and the applied transform, and metrics.json (sharpness gain per window and overall)."},
+        sortOptions = false)
+public final class ReportCommand implements Callable<Integer> {
+    @Parameters(paramLabel = "IN", description = "a recording (.aedat, .aedat3, .aedat4)")
+    Path input;
+
+    @Option(names = {"-o", "--output"}, required = true, paramLabel = "DIR", description = "folder for the report (created)")
+    Path dir;
+
+    @Mixin
+    ReportOptions report;
+
+    @Mixin
+    StabilizerOptions stabilizer;
+
+    @Mixin
+    DebugOption debugOption;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        if (!Files.isRegularFile(input)) {
+            throw new UsageException(Files.exists(input) ? "input is not a file: " + input : "input not found: " + input);
+        }
+        if (stabilizer.calibrateFrom != null && stabilizer.biasDegPerS != null) {
+            throw new UsageException("give either --bias or --calibrate-from, not both");
+        }
+        report.validate();
+        ReportOptions.checkFolder(dir);
+        long[] segment = stabilizer.calibrationSegmentUs();
+        StabilizerConfig config;
+        ReportRecording rec;
+        try (RecordingReader r = RecordingFiles.open(input)) {
+            FileStabilization.checkStreams(input, r.info(), false);
+            double pitch = StabilizerOptions.pitchForSize(r.info().widthPx(), r.info().heightPx());
+            config = stabilizer.toConfig(r.info().widthPx(), r.info().heightPx(), pitch, r.info().gyroAxes());
+        }
+        PrintWriter out = spec.commandLine().getOut();
+        if (segment != null) {
+            out.println(FileStabilization.calibrateFrom(input, config, segment));
+        }
+        try (RecordingReader r = RecordingFiles.open(input)) {
+            rec = ReportRecording.collect(r, config, report.fromUs(), report.toUs(), report.maxEvents, report.holdBack);
+        }
+        if (rec.stats.imuUsed == 0) {
+            throw new StabilizationRefusedException(input + ": the recording holds no IMU samples, so there is nothing to report");
+        }
+        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name()), dir,
+                input.getFileName().toString());
+        out.print(describe(res, rec, dir));
+        out.flush();
+        return ExitCodes.OK;
+    }
+
+    static String describe(StabilizationReport.Result res, ReportRecording rec, Path dir) throws IOException {
+        StringBuilder b = new StringBuilder();
+        b.append(String.format(Locale.ROOT, "report in %s%n", dir.toAbsolutePath()));
+        b.append(String.format(Locale.ROOT, "  S_G %.4f raw, %.4f stabilized: gain x%.4f over %d windows of %.0f ms%n",
+                res.quality().gaussianRaw(), res.quality().gaussianStabilized(), res.quality().gaussianGain(),
+                res.quality().windows(), res.quality().windowUs() / 1e3));
+        b.append(String.format(Locale.ROOT, "  off-array %.2f %% (%,d of %,d events); %,d IMU samples used, %,d extrapolated, %,d resets%n",
+                100 * res.quality().offArrayFraction(), res.quality().offArrayEvents(), res.quality().totalEvents(),
+                rec.stats.imuUsed, rec.stats.extrapolated, rec.stats.resets));
+        for (StabilizationReport.Image im : res.images()) {
+            b.append(String.format(Locale.ROOT, "  %-14s %.3f-%.3f s, S_G gain x%.3f%n", im.file().getFileName(), im.fromS(),
+                    im.toS(), im.gain()));
+        }
+        b.append(String.format(Locale.ROOT, "  %-14s gyro rates and the applied transform%n", res.plot().getFileName()));
+        b.append(String.format(Locale.ROOT, "  %-14s all numbers and the parameters used%n", res.metrics().getFileName()));
+        if (rec.truncated) {
+            b.append(String.format(Locale.ROOT, "  note: stopped at --max-events %,d; use --from/--to for a part of a long recording%n", rec.events));
+        }
+        return b.toString();
+    }
+}

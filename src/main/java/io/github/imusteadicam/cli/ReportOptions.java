@@ -1,0 +1,74 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.report.StabilizationReport;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+
+/** The report's own options (images, windows, range), shared by report and demo. */
+public final class ReportOptions {
+    @Option(names = "--window-ms", description = "accumulation window of each image, ms (default: ${DEFAULT-VALUE})", defaultValue = "50")
+    double windowMs;
+
+    @Option(names = "--at", paramLabel = "SECONDS", description = "centre of the second image, s from the start (default: the middle)")
+    Double atS;
+
+    @Option(names = "--metrics-window-ms", description = "window of the sharpness measures, ms (default: ${DEFAULT-VALUE})",
+            defaultValue = "10")
+    double metricsWindowMs;
+
+    @Option(names = "--scale", description = "nearest-neighbour upscaling of the images (default: ${DEFAULT-VALUE})", defaultValue = "3")
+    int scale;
+
+    @Option(names = "--black", description = "black background instead of white")
+    boolean black;
+
+    @Option(names = "--from", paramLabel = "SECONDS", description = "report from this time, s from the start (default: 0)")
+    Double fromS;
+
+    @Option(names = "--to", paramLabel = "SECONDS", description = "report up to this time, s from the start (default: the end)")
+    Double toS;
+
+    @Option(names = "--max-events", description = "stop collecting after this many events (memory: about 34 bytes each; "
+            + "default: ${DEFAULT-VALUE})", defaultValue = "20000000")
+    int maxEvents;
+
+    @Option(names = "--hold-back", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "interpolate events after the newest IMU sample once the next chunk arrives (default: on)")
+    boolean holdBack;
+
+    void validate() {
+        if (!(windowMs > 0) || !(metricsWindowMs > 0)) {
+            throw new UsageException("--window-ms and --metrics-window-ms must be > 0");
+        }
+        if (scale < 1 || scale > 10) {
+            throw new UsageException("--scale must be 1..10, got " + scale);
+        }
+        if (maxEvents < 1) {
+            throw new UsageException("--max-events must be >= 1");
+        }
+        if (fromS != null && toS != null && toS <= fromS) {
+            throw new UsageException("--to must be after --from");
+        }
+    }
+
+    /** The report folder must be a folder or creatable. */
+    static void checkFolder(Path dir) {
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new UsageException("report folder " + dir + " is a file");
+        }
+    }
+
+    long fromUs() {
+        return fromS == null ? Long.MIN_VALUE / 4 : Math.round(fromS * 1e6);
+    }
+
+    long toUs() {
+        return toS == null ? Long.MAX_VALUE / 4 : Math.round(toS * 1e6);
+    }
+
+    StabilizationReport.Settings settings(String offArrayPolicy) {
+        return new StabilizationReport.Settings(Math.round(windowMs * 1000), atS == null ? null : Math.round(atS * 1e6),
+                Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack);
+    }
+}
