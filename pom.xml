@@ -157,6 +157,10 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>io.github.imusteadicam.cli.SteadicamCli</mainClass>
+                  <manifestEntries>
+                    <!-- read by the version option and by `steadicam jaer install` to find imu-steadicam-VERSION.jar -->
+                    <Implementation-Version>${project.version}</Implementation-Version>
+                  </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>

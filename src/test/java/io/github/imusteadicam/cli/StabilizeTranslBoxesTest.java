@@ -1,0 +1,89 @@
+package io.github.imusteadicam.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The real DAVIS240C recording through {@code steadicam stabilize}: the output reads back with every IMU
+ * sample, events in = out + off-array, and it is sharper than the raw events (data README: the
+ * DAVIS_RAW axes sharpen). Both focal lengths are measured: the header's 4.5 mm lens and ~315 px.
+ */
+class StabilizeTranslBoxesTest {
+    @TempDir
+    static Path tmp;
+
+    static FileContents raw;
+
+    @BeforeAll
+    static void readRaw() throws Exception {
+        raw = FileContents.read(CliRun.translBoxes());
+    }
+
+    static long number(String text, String regex) {
+        Matcher m = Pattern.compile(regex).matcher(text);
+        assertTrue(m.find(), regex + " in\n" + text);
+        return Long.parseLong(m.group(1).replace(",", ""));
+    }
+
+    private static double stabilizeAndMeasure(String name, String... focal) throws Exception {
+        Path out = tmp.resolve(name);
+        String[] args = new String[4 + focal.length];
+        args[0] = "stabilize";
+        args[1] = CliRun.translBoxes().toString();
+        args[2] = "-o";
+        args[3] = out.toString();
+        System.arraycopy(focal, 0, args, 4, focal.length);
+        CliRun r = CliRun.of(args);
+        assertEquals(0, r.exitCode(), r.toString());
+        FileContents back = FileContents.read(out);
+        long in = number(r.out(), "events\\s+([\\d,]+) in");
+        long outCount = number(r.out(), "in, ([\\d,]+) out");
+        long off = number(r.out(), "out, ([\\d,]+) off-array");
+        assertEquals(raw.events.size, in);
+        assertEquals(in, outCount + off, "DROP: events in = out + off-array");
+        assertEquals(outCount, back.events.size, "the file holds the events the summary says");
+        assertEquals(raw.imuSamples, back.imuSamples, "every IMU sample kept");
+        assertEquals(4833, back.imuSamples);
+        assertTrue(back.eventsInOrder, "output events in time order");
+        double gain = FileContents.gaussianGain(raw, back, 240, 180);
+        System.out.printf(Locale.ROOT, "translBoxes %s: S_G gain of the stabilized file x%.4f, off-array %d of %d%n",
+                String.join(" ", focal), gain, off, in);
+        return gain;
+    }
+
+    @Test
+    void headerLensSharpensAndKeepsEverything() throws Exception {
+        double gain = stabilizeAndMeasure("lens45.aedat");
+        assertTrue(gain > 1.0, "S_G gain " + gain);
+    }
+
+    @Test
+    void contrastPreferredFocalLengthSharpensToo() throws Exception {
+        // measured: x1.0185 at 315 px, x1.0241 at 243 px (10 ms windows, tau 1 s): the 10 ms S_G gain does
+        // not share the longer-window contrast test's preference for 315 px (docs/cli.md)
+        double g315 = stabilizeAndMeasure("f315.aedat", "--fx", "315");
+        double g243 = stabilizeAndMeasure("f243.aedat", "--fx", "243.24");
+        assertTrue(g315 > 1.0, "S_G gain " + g315);
+        assertTrue(g243 > 1.0, "S_G gain " + g243);
+    }
+
+    @Test
+    void calibratingOnThePanningStartIsRefused() throws Exception {
+        Path out = tmp.resolve("cal.aedat");
+        CliRun r = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", out.toString(), "--calibrate-from", "0:0.5");
+        assertEquals(ExitCodes.FAILURE, r.exitCode(), r.toString());
+        assertTrue(r.err().contains("calibration refused: the camera moved"), r.err());
+        assertTrue(!Files.exists(out), "no output");
+        assertEquals(java.util.List.of("f243.aedat", "f315.aedat", "lens45.aedat").stream()
+                .filter(n -> Files.exists(tmp.resolve(n))).toList(), CliRun.names(tmp), "no temporary file left");
+    }
+}
