@@ -60,4 +60,12 @@ class ArchitectureTest {
         assertEquals(List.of(), violations("io", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",
                 "com.google.flatbuffers", "net.jpountz", "com.github.luben")));
     }
+
+    @Test
+    void batchAndReportStayBelowTheCli() throws IOException {
+        assertEquals(List.of(), violations("batch", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",
+                "io.github.imusteadicam.sim", "io.github.imusteadicam.batch")));
+        assertEquals(List.of(), violations("report", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",
+                "io.github.imusteadicam.metrics", "io.github.imusteadicam.batch", "io.github.imusteadicam.report")));
+    }
 }

@@ -129,16 +129,23 @@ public final class ChunkStabilizer {
         return c.events.size == 0 && c.imu.size == 0 && c.passThrough.isEmpty();
     }
 
-    /** Events after {@code cut} at the end of the (time-ordered) batch. */
+    /**
+     * Events at or after {@code cut} at the end of the (time-ordered) batch. An event exactly at the
+     * newest knot waits too: the next knot makes it an interpolation (same transform, counted honestly).
+     */
     private static int countAfter(EventBatch b, long cut) {
         int k = b.size;
-        while (k > 0 && b.timestampUs[k - 1] > cut) {
+        while (k > 0 && b.timestampUs[k - 1] >= cut) {
             k--;
         }
         return b.size - k;
     }
 
-    /** Moves the records newer than {@code cut} from the end of {@code c} into {@code dst} (empty). */
+    /**
+     * Moves the events and pass-through records at or after {@code cut}, and the IMU samples after it,
+     * from the end of {@code c} into {@code dst} (empty): what stays is written now, in time order
+     * before everything held.
+     */
     private void splitAfter(RecordingChunk c, long cut, RecordingChunk dst) {
         EventBatch e = c.events;
         int k = e.size - countAfter(e, cut);
@@ -154,7 +161,7 @@ public final class ChunkStabilizer {
         if (!c.passThrough.isEmpty()) {
             keep.clear();
             for (RecordingChunk.PassThrough p : c.passThrough) {
-                (p.timestampUs() > cut ? dst.passThrough : keep).add(p);
+                (p.timestampUs() >= cut ? dst.passThrough : keep).add(p);
             }
             c.passThrough.clear();
             c.passThrough.addAll(keep);

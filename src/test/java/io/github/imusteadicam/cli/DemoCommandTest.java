@@ -28,6 +28,18 @@ class DemoCommandTest {
     }
 
     @Test
+    void demoWritesTheReportWhereItSays(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) throws Exception {
+        ByteArrayOutputStream buf = new ByteArrayOutputStream();
+        DemoCommand demo = new DemoCommand();
+        demo.out = new PrintStream(buf, true, StandardCharsets.UTF_8);
+        java.nio.file.Path dir = tmp.resolve("demo");
+        assertEquals(0, new picocli.CommandLine(demo).execute("--seconds", "0.3", "--out", dir.toString()));
+        String text = buf.toString(StandardCharsets.UTF_8);
+        assertTrue(text.contains("written to " + dir.toAbsolutePath()), text);
+        assertEquals(java.util.List.of("at.png", "fastest.png", "metrics.json", "motion.png"), CliRun.names(dir));
+    }
+
+    @Test
     void aBadDurationIsRefused() {
         DemoCommand demo = new DemoCommand();
         demo.out = new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8);

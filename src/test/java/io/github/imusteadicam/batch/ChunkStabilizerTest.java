@@ -1,0 +1,76 @@
+package io.github.imusteadicam.batch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.StabilizerStats;
+import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.eval.SimulatedEvaluation;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.sim.SimulatedRecording;
+import io.github.imusteadicam.sim.SimulationPresets;
+import org.junit.jupiter.api.Test;
+
+/** The feeding loop: hold-back turns extrapolation into interpolation, loses nothing and keeps time order. */
+class ChunkStabilizerTest {
+    static final SimulatedRecording REC = SimulationPresets.paperFig5Shake(7, 300_000).collect();
+
+    /** Runs the recording through in 10 ms slices; returns the counts and checks the output order. */
+    static StabilizerStats run(boolean holdBack, long[] written) {
+        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(REC.camera())).setOffArrayPolicy(OffArrayPolicy.FLAG);
+        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), holdBack);
+        RecordingChunk chunk = new RecordingChunk(1024, 64);
+        long last = Long.MIN_VALUE;
+        try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
+            while (true) {
+                boolean more = r.read(chunk);
+                RecordingChunk out = more ? feeder.process(chunk) : feeder.flush();
+                for (int i = 0; i < out.events.size; i++) {
+                    assertTrue(out.events.timestampUs[i] >= last, "events leave in time order");
+                    last = out.events.timestampUs[i];
+                }
+                written[0] += out.events.size;
+                written[1] += out.imu.size;
+                if (!more) {
+                    break;
+                }
+            }
+        }
+        return feeder.stabilizer().stats();
+    }
+
+    @Test
+    void holdBackInterpolatesWhatTheSliceEdgeWouldExtrapolate() {
+        long[] with = new long[2];
+        long[] without = new long[2];
+        StabilizerStats h = run(true, with);
+        StabilizerStats n = run(false, without);
+        assertEquals(REC.size(), with[0], "every event written once");
+        assertEquals(REC.size(), without[0]);
+        assertEquals(REC.imu.size, with[1], "every IMU sample written once");
+        assertTrue(n.extrapolated > 1000, "slices end after the newest IMU sample: " + n);
+        // only the events after the last IMU sample of the file remain extrapolated
+        long lastImu = REC.imu.timestampUs[REC.imu.size - 1];
+        long afterLastImu = 0;
+        for (int i = 0; i < REC.size(); i++) {
+            afterLastImu += REC.events.timestampUs[i] >= lastImu ? 1 : 0;
+        }
+        assertEquals(afterLastImu, h.extrapolated + h.held, "with hold-back " + h + " / without " + n);
+        assertEquals(n.interpolated + n.extrapolated + n.held, h.interpolated + h.extrapolated + h.held);
+    }
+
+    @Test
+    void heldEventsAreBounded() {
+        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(REC.camera()));
+        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), true, 100);
+        RecordingChunk chunk = new RecordingChunk(1024, 64);
+        try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
+            while (r.read(chunk)) {
+                feeder.process(chunk);
+                assertTrue(feeder.heldEvents() <= 100, "held " + feeder.heldEvents());
+            }
+        }
+    }
+}

@@ -1,0 +1,129 @@
+package io.github.imusteadicam.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** info, report, simulate, devices, jaer and the common options, through the real command line. */
+class OtherCommandsTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void infoJsonOnTranslBoxes() {
+        CliRun r = CliRun.of("info", "--json", CliRun.translBoxes().toString());
+        assertEquals(0, r.exitCode(), r.toString());
+        String j = r.out();
+        assertTrue(j.contains("\"events\": 162771"), j);
+        assertTrue(j.contains("\"imuSamples\": 4833"), j);
+        assertTrue(j.contains("\"droppedIncompleteImuSamples\": 1"), j);
+        assertTrue(j.contains("\"imuMedianIntervalUs\": 406"), j);
+        assertTrue(j.contains("\"stillEnoughToCalibrate\": true"), j);
+    }
+
+    @Test
+    void infoTextSaysWhatTheVerdictCannotSee() {
+        CliRun r = CliRun.of("info", CliRun.translBoxes().toString());
+        assertEquals(0, r.exitCode(), r.toString());
+        assertTrue(r.out().contains("162,771 (82,944 ON, 79,827 OFF)"), r.out());
+        assertTrue(r.out().matches("(?s).*camera x +3\\.505 +0\\.123 +3\\.110 +3\\.872.*"), r.out());
+        assertTrue(r.out().contains("a steady pan at constant rate looks like a bias"), r.out());
+    }
+
+    @Test
+    void reportWritesPicturesAndMetrics() throws Exception {
+        Path dir = tmp.resolve("rep");
+        CliRun r = CliRun.of("report", CliRun.translBoxes().toString(), "-o", dir.toString(), "--at", "1.5", "--window-ms", "40");
+        assertEquals(0, r.exitCode(), r.toString());
+        assertEquals(List.of("at.png", "fastest.png", "metrics.json", "motion.png"), CliRun.names(dir));
+        java.awt.image.BufferedImage im = javax.imageio.ImageIO.read(dir.resolve("fastest.png").toFile());
+        assertEquals(2 * 240 * 3 + 14, im.getWidth(), "raw | stabilized, x3");
+        String m = Files.readString(dir.resolve("metrics.json"));
+        assertTrue(m.contains("\"perWindowGain\": ["), m);
+        assertTrue(m.contains("\"fromS\": 1.48"), m);
+        java.util.regex.Matcher g = java.util.regex.Pattern.compile("\"gain\": ([0-9.]+),").matcher(m);
+        assertTrue(g.find(), m);
+        assertTrue(Double.parseDouble(g.group(1)) > 1, "overall S_G gain " + g.group(1));
+    }
+
+    @Test
+    void simulateWritesAFileThatStabilizes() throws Exception {
+        Path f = tmp.resolve("sim.aedat");
+        CliRun r = CliRun.of("simulate", "--preset", "fig5", "--seconds", "0.2", "-o", f.toString());
+        assertEquals(0, r.exitCode(), r.toString());
+        FileContents c = FileContents.read(f);
+        assertEquals(200, c.imuSamples, "1 kHz IMU");
+        assertTrue(c.events.size > 10_000, "events " + c.events.size);
+        Path dir = tmp.resolve("rep");
+        CliRun rep = CliRun.of("report", f.toString(), "-o", dir.toString(), "--focal-mm", "6", "--tau-ms", "inf");
+        assertEquals(0, rep.exitCode(), rep.toString());
+        java.util.regex.Matcher g = java.util.regex.Pattern.compile("gain x([0-9.]+) over").matcher(rep.out());
+        assertTrue(g.find(), rep.out());
+        assertTrue(Double.parseDouble(g.group(1)) > 1.3, "simulated shake, known lens: " + rep.out());
+    }
+
+    @Test
+    void devicesSaysNoneOrWhyNot() {
+        CliRun r = CliRun.of("devices");
+        // this machine has no camera: either the listing says so, or libusb failed with a reason
+        assertTrue(r.exitCode() == 0 && r.out().startsWith("no event camera attached")
+                || r.exitCode() == 1 && r.err().contains("USB"), r.toString());
+    }
+
+    @Test
+    void usbModelNamesAndTheUdevHelp() {
+        assertEquals("DVS128", UsbCameraModels.modelOf(0x152A, 0x8400));
+        assertEquals("DVXplorer", UsbCameraModels.modelOf(0x152A, 0x8419));
+        assertTrue(UsbCameraModels.modelOf(0x152A, 0x841A).contains("FX3"));
+        assertTrue(UsbCameraModels.modelOf(0x152A, 0x841B).contains("DAVIS240"));
+        assertEquals(null, UsbCameraModels.modelOf(0x152A, 0x8405), "a cochlea is not a camera");
+        assertEquals(null, UsbCameraModels.modelOf(0x04B4, 0x8400), "other vendor");
+        assertEquals("152a:841b  DAVIS (FX2 board: DAVIS240A/B/C)  (bus 001, device 007)",
+                UsbCameraModels.describe(0x152A, 0x841B, 1, 7));
+        String help = UsbCameraModels.accessDeniedHelp("DVXplorer");
+        assertTrue(help.contains("SUBSYSTEM==\"usb\", ATTR{idVendor}==\"152a\""), help);
+        assertTrue(help.contains("/etc/udev/rules.d/65-inivation.rules"), help);
+        assertTrue(DevicesCommand.listing(List.of(), 3).contains("no event camera attached (3 USB devices seen"));
+        assertTrue(DevicesCommand.nativeMessage(new UnsatisfiedLinkError("no libusb4java")).contains("cannot load the native USB library"));
+    }
+
+    @Test
+    void jaerCommandChecksItsArguments() throws Exception {
+        CliRun r = CliRun.of("jaer", "status", tmp.resolve("nojaer").toString());
+        assertEquals(ExitCodes.USAGE, r.exitCode(), r.toString());
+        assertTrue(r.err().contains("jAER folder not found"), r.err());
+        r = CliRun.of("jaer", "install", tmp.toString(), "--plugin-jar", tmp.resolve("none.jar").toString());
+        assertEquals(ExitCodes.USAGE, r.exitCode(), r.toString());
+        assertTrue(JaerCommand.defaultPluginJar().getFileName().toString().startsWith("imu-steadicam-"));
+        r = CliRun.of("jaer", "status", tmp.toString());
+        assertEquals(ExitCodes.FAILURE, r.exitCode(), "not a jAER folder: " + r);
+    }
+
+    @Test
+    void everyCommandHasHelpAndVersion() {
+        for (String c : List.of("stabilize", "info", "report", "simulate", "demo", "devices", "jaer")) {
+            CliRun r = CliRun.of(c, "--help");
+            assertEquals(0, r.exitCode(), c);
+            assertTrue(r.out().contains("Usage: steadicam " + c), r.out());
+        }
+        CliRun v = CliRun.of("--version");
+        assertEquals(0, v.exitCode());
+        assertTrue(v.out().startsWith("steadicam "), v.out());
+    }
+
+    @Test
+    void progressLine() {
+        assertEquals("[###############...............]  50%  5.0 / 10.0 MB  2.5 MB/s", ProgressBar.line(5_000_000, 10_000_000, 2));
+    }
+
+    @Test
+    void outputNames() {
+        assertEquals("rec.stabilized.aedat", OutputPlan.outputName(Path.of("/d/rec.aedat"), ".stabilized", null));
+        assertEquals("rec_s.aedat4", OutputPlan.outputName(Path.of("rec.aedat"), "_s", "aedat4"));
+    }
+}
