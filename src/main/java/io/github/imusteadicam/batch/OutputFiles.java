@@ -31,7 +31,19 @@ public final class OutputFiles {
             throw new NoSuchFileException(dir.toString(), null,
                     Files.exists(dir) ? "the output folder is not a folder" : "the output folder does not exist");
         }
-        return Files.createTempFile(dir, "." + out.getFileName() + ".", TEMP_SUFFIX);
+        // Files.createFile (not createTempFile, which makes the file owner-only): the output gets the
+        // permissions any new file of the user gets
+        java.util.concurrent.ThreadLocalRandom random = java.util.concurrent.ThreadLocalRandom.current();
+        for (int attempt = 0; ; attempt++) {
+            Path temp = dir.resolve("." + out.getFileName() + "." + Long.toHexString(random.nextLong() >>> 16) + TEMP_SUFFIX);
+            try {
+                return Files.createFile(temp);
+            } catch (java.nio.file.FileAlreadyExistsException e) {
+                if (attempt > 100) {
+                    throw e;
+                }
+            }
+        }
     }
 
     /** Moves the finished temporary file onto {@code out} (atomically where the file system can). */

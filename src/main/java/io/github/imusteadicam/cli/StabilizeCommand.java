@@ -120,8 +120,10 @@ public final class StabilizeCommand implements Callable<Integer> {
                 } catch (java.util.concurrent.ExecutionException e) {
                     failures++;
                     Throwable c = e.getCause();
-                    err.println("steadicam stabilize: " + inputs.get(i) + ": failed, no output written: "
-                            + ErrorHandling.describe(c));
+                    String msg = ErrorHandling.describe(c);
+                    String in = inputs.get(i).toString();
+                    // most messages already start with the file name
+                    err.println("steadicam stabilize: " + (msg.startsWith(in) ? msg : in + ": " + msg) + " (no output written)");
                     if (spec.commandLine().getParseResult().originalArgs().contains("--debug") || !ErrorHandling.isExpected(c)) {
                         c.printStackTrace(err);
                     }

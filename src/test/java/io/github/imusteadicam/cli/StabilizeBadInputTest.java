@@ -206,7 +206,8 @@ class StabilizeBadInputTest {
         CliRun r = CliRun.of("stabilize", a.toString(), b.toString(), c.toString(), d.toString(), "-o", outDir.toString(), "-j", "2");
         assertEquals(ExitCodes.FAILURE, r.exitCode(), r.toString());
         assertEquals(List.of("a.stabilized.aedat", "b.stabilized.aedat", "d.stabilized.aedat"), CliRun.names(outDir));
-        assertTrue(r.err().contains(c + ": failed, no output written"), r.err());
+        assertTrue(r.err().contains(c + " at byte "), r.err());
+        assertTrue(r.err().contains("(no output written)"), r.err());
         assertTrue(r.out().contains("3 files stabilized, 1 failed"), r.out());
         for (String n : List.of("a", "b", "d")) {
             FileContents back = FileContents.read(outDir.resolve(n + ".stabilized.aedat"));
