@@ -85,31 +85,29 @@ public final class EventWarper {
     }
 
     /**
-     * Sets the flags of a run from its output coordinates. A first pass only ORs the bounds tests
-     * together (cheap and vectorizable); most runs have no event off the array, and then the flags
-     * are only cleared.
+     * Sets the flags of a run from its output coordinates and returns how many left the array. The
+     * count is a plain int reduction and the flag store a plain byte store: two loops that each
+     * vectorize, where one loop doing both does not. Most runs have no event off the array; then
+     * the flags are only cleared.
      */
     public static int flagOffArray(int from, int to, int widthPx, int heightPx,
-                                    int[] outXPx, int[] outYPx, byte[] flags) {
+                                   int[] outXPx, int[] outYPx, byte[] flags) {
         final int wMax = widthPx - 1;
         final int hMax = heightPx - 1;
-        int any = 0;
-        for (int i = from; i < to; i++) {
-            int ui = outXPx[i];
-            int vi = outYPx[i];
-            any |= ui | vi | (wMax - ui) | (hMax - vi);
-        }
-        if (any >= 0) {
-            java.util.Arrays.fill(flags, from, to, (byte) 0);
-            return 0;
-        }
         int off = 0;
         for (int i = from; i < to; i++) {
             int ui = outXPx[i];
             int vi = outYPx[i];
-            int o = (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
-            flags[i] = (byte) o;
-            off += o;
+            off += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
+        }
+        if (off == 0) {
+            java.util.Arrays.fill(flags, from, to, (byte) 0);
+            return 0;
+        }
+        for (int i = from; i < to; i++) {
+            int ui = outXPx[i];
+            int vi = outYPx[i];
+            flags[i] = (byte) ((ui | vi | (wMax - ui) | (hMax - vi)) >>> 31);
         }
         return off;
     }
