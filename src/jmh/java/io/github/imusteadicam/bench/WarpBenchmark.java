@@ -8,6 +8,9 @@ import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
+import io.github.imusteadicam.eval.SimulatedEvaluation;
+import io.github.imusteadicam.sim.SimulatedRecording;
+import io.github.imusteadicam.sim.SimulationPresets;
 import java.util.Random;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -25,9 +28,12 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * ns per event of the core warp on one thread: a 1 M-event batch spanning 1 s (1 Mev/s, time
- * ordered, random pixels of a DAVIS240) with a 1 kHz IMU of a camera shaken at 7 Hz, warped in place
- * with per-event interpolation. The coordinates are restored before each call, outside the timing.
+ * ns per event of the core warp on one thread: a 1 M-event batch with a 1 kHz IMU, warped in place
+ * with per-event interpolation. Two workloads: {@code fig5}, the simulator's Fig. 5 scene (black
+ * cross, camera shaken at 7 Hz with 200 deg/s peak; 1 M events take about 3.3 s), and {@code uniform},
+ * 1 M events in 1 s at uniformly random pixels under the same kind of shake, where about 8 % of the
+ * events leave the array (the worst case for the bounds pass). The coordinates are restored before
+ * each call, outside the timing.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
@@ -37,7 +43,6 @@ import org.openjdk.jmh.annotations.Warmup;
 @Fork(value = 3)
 public class WarpBenchmark {
     static final int EVENTS = 1_000_000;
-    static final boolean CENTRAL = Boolean.getBoolean("central");
 
     @Param({"PAPER", "ROTATION"})
     public String model;
@@ -47,6 +52,9 @@ public class WarpBenchmark {
 
     @Param({"0.05"})
     public double maxTimingErrorPx;
+
+    @Param({"fig5", "uniform"})
+    public String events;
 
     private Stabilizer stabilizer;
     private EventBatch batch;
@@ -63,14 +71,25 @@ public class WarpBenchmark {
                 .setOffArrayPolicy(OffArrayPolicy.FLAG)
                 .setMaxTimingErrorPx(maxTimingErrorPx);
         stabilizer = new Stabilizer(cfg);
-        for (long t = 0; t <= 1_000_000; t += 1000) {
-            double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
-            stabilizer.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6.3 * t * 1e-6), 200 * s, 20 * s);
-        }
-        Random rnd = new Random(42);
-        batch = new EventBatch(EVENTS);
-        for (int i = 0; i < EVENTS; i++) {
-            batch.add(i, CENTRAL ? 40 + rnd.nextInt(160) : rnd.nextInt(240), CENTRAL ? 30 + rnd.nextInt(120) : rnd.nextInt(180), rnd.nextBoolean());
+        if (events.equals("fig5")) {
+            SimulatedRecording rec = SimulationPresets.paperFig5Shake(42, 3_600_000).collect();
+            stabilizer.configure(cfg.setCamera(SimulatedEvaluation.geometryOf(rec.camera())).setBiasDegPerS(2, 0, 0));
+            stabilizer.addImu(rec.imu);
+            batch = new EventBatch(EVENTS);
+            for (int i = 0; i < EVENTS; i++) {
+                batch.addFrom(rec.events, i);
+            }
+        } else {
+            for (long t = 0; t <= 1_000_000; t += 1000) {
+                // rates whose angles oscillate about zero: +-4.5 deg pan, +-3.8 deg tilt, +-0.5 deg roll
+                double c = Math.cos(2 * Math.PI * 7 * t * 1e-6);
+                stabilizer.addImuSample(t, 150 * Math.sin(2 * Math.PI * 6.3 * t * 1e-6), 200 * c, 20 * c);
+            }
+            Random rnd = new Random(42);
+            batch = new EventBatch(EVENTS);
+            for (int i = 0; i < EVENTS; i++) {
+                batch.add(i, rnd.nextInt(240), rnd.nextInt(180), rnd.nextBoolean());
+            }
         }
         pristineX = batch.xPx.clone();
         pristineY = batch.yPx.clone();
