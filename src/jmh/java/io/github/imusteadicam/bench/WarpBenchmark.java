@@ -50,7 +50,7 @@ public class WarpBenchmark {
     @Param({"INTERPOLATED", "LATEST_SAMPLE"})
     public String timing;
 
-    @Param({"0.05"})
+    @Param({"0.1"})
     public double maxTimingErrorPx;
 
     @Param({"fig5", "uniform"})

@@ -30,7 +30,7 @@ public final class StabilizerConfig {
     private long maxExtrapolationUs = 5000;
     private long maxImuGapUs = 500_000;
     private int trackCapacity = 8192;
-    private double maxTimingErrorPx = 0.05;
+    private double maxTimingErrorPx = 0.1;
 
     public StabilizerConfig(CameraGeometry camera) {
         setCamera(camera);
@@ -233,7 +233,7 @@ public final class StabilizerConfig {
     /**
      * The largest position error, at the array's corners, allowed for holding the interpolated
      * transform constant over a short piece of an IMU interval instead of recomputing it for every
-     * event (px, default 0.05). The pieces are as long as this allows; a smaller value makes more,
+     * event (px, default 0.1). The pieces are as long as this allows; a smaller value makes more,
      * shorter pieces. Sub-pixel output (warpSubPixel) is always interpolated per event.
      */
     public StabilizerConfig setMaxTimingErrorPx(double px) {

@@ -84,32 +84,40 @@ public final class EventWarper {
         }
     }
 
+    /** Events per block of the bounds pass: blocks with no event off the array only get their flags cleared. */
+    private static final int FLAG_BLOCK = 256;
+
     /**
-     * Sets the flags of a run from its output coordinates and returns how many left the array. The
-     * count is a plain int reduction and the flag store a plain byte store: two loops that each
-     * vectorize, where one loop doing both does not. Most runs have no event off the array; then
-     * the flags are only cleared.
+     * Sets the flags of [from, to) from the output coordinates and returns how many left the array.
+     * Block by block: the count is a plain int reduction and the flag store a plain byte store, two
+     * loops that each vectorize (one loop doing both does not); off-array events come in bursts (the
+     * array's edges during a large swing), so most blocks need only the cheap count and a clear.
      */
     public static int flagOffArray(int from, int to, int widthPx, int heightPx,
                                    int[] outXPx, int[] outYPx, byte[] flags) {
         final int wMax = widthPx - 1;
         final int hMax = heightPx - 1;
-        int off = 0;
-        for (int i = from; i < to; i++) {
-            int ui = outXPx[i];
-            int vi = outYPx[i];
-            off += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
+        int total = 0;
+        for (int b = from; b < to; b += FLAG_BLOCK) {
+            final int e = Math.min(to, b + FLAG_BLOCK);
+            int off = 0;
+            for (int i = b; i < e; i++) {
+                int ui = outXPx[i];
+                int vi = outYPx[i];
+                off += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
+            }
+            if (off == 0) {
+                java.util.Arrays.fill(flags, b, e, (byte) 0);
+                continue;
+            }
+            total += off;
+            for (int i = b; i < e; i++) {
+                int ui = outXPx[i];
+                int vi = outYPx[i];
+                flags[i] = (byte) ((ui | vi | (wMax - ui) | (hMax - vi)) >>> 31);
+            }
         }
-        if (off == 0) {
-            java.util.Arrays.fill(flags, from, to, (byte) 0);
-            return 0;
-        }
-        for (int i = from; i < to; i++) {
-            int ui = outXPx[i];
-            int vi = outYPx[i];
-            flags[i] = (byte) ((ui | vi | (wMax - ui) | (hMax - vi)) >>> 31);
-        }
-        return off;
+        return total;
     }
 
     /** Truncation toward zero (jAER's behaviour), for comparisons only: simple, not tuned. */

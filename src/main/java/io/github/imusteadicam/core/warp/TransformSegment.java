@@ -62,7 +62,6 @@ public final class TransformSegment {
      * its middle. This is what lets the per-event loops run with constant coefficients.
      */
     public void narrowTo(long tUs, double maxErrorPx, TransformSegment sub) {
-        // sub.d is left as it is: the constant-coefficient loops never read it.
         sub.kind = kind;
         sub.originUs = originUs;
         sub.invSpanPerUs = 0;
@@ -75,22 +74,27 @@ public final class TransformSegment {
             return;
         }
         long m = Math.min(span, Math.max(1, (long) Math.ceil(changePx / (2 * maxErrorPx))));
-        long k = Math.min(m - 1, Math.max(0, (long) ((double) (tUs - startUs) * m / span)));
-        // Piece k covers [startUs + k*span/m, startUs + (k+1)*span/m) with integer division.
-        while (k > 0 && startUs + k * span / m > tUs) {
+        // Piece k covers [start + floor(k step), start + floor((k+1) step)), step = span/m; the last ends at endUs.
+        double step = (double) span / m;
+        long k = Math.min(m - 1, Math.max(0, (long) ((tUs - startUs) / step)));
+        while (k > 0 && pieceStart(k, m, step) > tUs) {
             k--;
         }
-        while (k < m - 1 && startUs + (k + 1) * span / m <= tUs) {
+        while (k < m - 1 && pieceStart(k + 1, m, step) <= tUs) {
             k++;
         }
-        long a0 = startUs + k * span / m;
-        long a1 = k == m - 1 ? endUs : startUs + (k + 1) * span / m;
+        long a0 = pieceStart(k, m, step);
+        long a1 = pieceStart(k + 1, m, step);
         sub.startUs = a0;
         sub.endUs = a1;
         float a = (float) ((0.5 * (a0 + a1 - 1) - originUs) * invSpanPerUs);
         for (int q = 0; q < 9; q++) {
             sub.c[q] = c[q] + a * d[q];
         }
+    }
+
+    private long pieceStart(long k, long m, double step) {
+        return k >= m ? endUs : startUs + (long) (k * step);
     }
 
     /** Sets {@link #changePx} from the coefficients, for the array {@code widthPx} x {@code heightPx}. */
