@@ -58,8 +58,10 @@ final class Aedat4PacketEncoder {
         raw.size = total;
     }
 
-    /** IMUPacket {elements: [IMU]}; IMU slots 0 timestamp, 1 temperature, 2-4 accel, 5-7 gyro, 8-10 magnetometer. */
-    void imu(ImuBatch b, int from, int to, Aedat4ByteSink raw) {
+    /**
+     * IMUPacket {elements: [IMU]}, vectors converted from the batch's source axes to DV's by {@code axes};
+     * IMU slots 0 timestamp, 1 temperature, 2-4 accel, 5-7 gyro, 8-10 magnetometer. */
+    void imu(ImuBatch b, int from, int to, ImuAxisConversion axes, Aedat4ByteSink raw) {
         int n = to - from;
         fbb.clear();
         fbb.forceDefaults(false);
@@ -69,12 +71,18 @@ final class Aedat4PacketEncoder {
             fbb.startTable(11);
             fbb.addLong(0, b.timestampUs[k], 0L);
             fbb.addFloat(1, b.temperatureC[k], 0.0);
-            fbb.addFloat(2, b.accelXG[k], 0.0);
-            fbb.addFloat(3, b.accelYG[k], 0.0);
-            fbb.addFloat(4, b.accelZG[k], 0.0);
-            fbb.addFloat(5, b.gyroXDegPerS[k], 0.0);
-            fbb.addFloat(6, b.gyroYDegPerS[k], 0.0);
-            fbb.addFloat(7, b.gyroZDegPerS[k], 0.0);
+            float ax = b.accelXG[k];
+            float ay = b.accelYG[k];
+            float az = b.accelZG[k];
+            float gx = b.gyroXDegPerS[k];
+            float gy = b.gyroYDegPerS[k];
+            float gz = b.gyroZDegPerS[k];
+            fbb.addFloat(2, axes.component(0, ax, ay, az), 0.0);
+            fbb.addFloat(3, axes.component(1, ax, ay, az), 0.0);
+            fbb.addFloat(4, axes.component(2, ax, ay, az), 0.0);
+            fbb.addFloat(5, axes.component(0, gx, gy, gz), 0.0);
+            fbb.addFloat(6, axes.component(1, gx, gy, gz), 0.0);
+            fbb.addFloat(7, axes.component(2, gx, gy, gz), 0.0);
             offs[i] = fbb.endTable();
         }
         finishPacket(vectorOfTables(offs, n), "IMUS", raw);

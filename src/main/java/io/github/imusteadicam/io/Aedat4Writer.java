@@ -1,5 +1,7 @@
 package io.github.imusteadicam.io;
 
+import io.github.imusteadicam.core.imu.AxisMapping;
+
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
@@ -63,6 +65,8 @@ public final class Aedat4Writer implements RecordingWriter {
     private final Options options;
     private final Aedat4PayloadCodec codec;
     private final Aedat4PacketEncoder encoder = new Aedat4PacketEncoder();
+    /** From the source's gyro axes to DV's: a file from another source must read back in the same camera frame. */
+    private final ImuAxisConversion axes;
     private final Aedat4ByteSink raw = new Aedat4ByteSink(256 * 1024);
     private final Aedat4ByteSink packed = new Aedat4ByteSink(256 * 1024);
     private final ByteBuffer out = ByteBuffer.allocate(OUT_BUFFER_BYTES).order(ByteOrder.LITTLE_ENDIAN);
@@ -85,6 +89,7 @@ public final class Aedat4Writer implements RecordingWriter {
         this.file = file;
         this.channel = channel;
         this.options = options;
+        this.axes = ImuAxisConversion.between(info.gyroAxes(), AxisMapping.DV_AEDAT4);
         Aedat4Compression c = options.compression;
         List<Aedat4Stream> streams = adoptStreams(info, c);
         String source = info.sensor() == null || info.sensor().isBlank() ? "unknown" : info.sensor();
@@ -250,7 +255,7 @@ public final class Aedat4Writer implements RecordingWriter {
     private void writeImu(ImuBatch imu) throws IOException {
         for (int from = 0; from < imu.size; from += IMU_PER_PACKET) {
             int to = Math.min(imu.size, from + IMU_PER_PACKET);
-            encoder.imu(imu, from, to, raw);
+            encoder.imu(imu, from, to, axes, raw);
             codec.compress(raw.buf, 0, raw.size, packed);
             appendPacket(imuStreamId, to - from, imu.timestampUs[from], imu.timestampUs[to - 1]);
         }
