@@ -46,7 +46,7 @@ class FilterSettingsLoadIT {
             assertEquals(30f, f.getResetLimitDeg());
             assertEquals(WarpModel.ROTATION, f.getWarpModel());
             assertEquals(OffArrayPolicy.FLAG, f.getOffArrayPolicy());
-            assertEquals(LateEventPolicy.EXTRAPOLATE, f.getLateEvents());
+            assertEquals(LateEventPolicy.AUTO, f.getLateEvents());
             assertEquals(1000, f.getCalibrationSamples());
             f.setPreferredEnabledState();
             assertTrue(f.isFilterEnabled(), "the file enables the filter");
