@@ -108,40 +108,16 @@ public final class GaussianSharpness {
 
     /** S_G per window for sub-pixel positions. */
     public SharpnessSeries compute(TimeWindows windows, double[] xPx, double[] yPx) {
-        checkLength(windows, xPx.length, yPx.length);
-        int k = windows.windowCount();
-        double[] values = new double[k];
-        long used = 0;
-        long off = 0;
-        for (int w = 0; w < k; w++) {
-            resetBox();
-            int drawn = 0;
-            for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
-                int i = windows.eventIndex(p);
-                if (splat(xPx[i], yPx[i])) {
-                    used++;
-                    drawn++;
-                } else {
-                    off++;
-                }
-            }
-            if (sweepIsCheaper(drawn)) {
-                resetSums();
-                for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
-                    int i = windows.eventIndex(p);
-                    sweep(xPx[i], yPx[i]);
-                }
-                values[w] = sweptValue();
-            } else {
-                values[w] = finishWindow();
-            }
-        }
-        return new SharpnessSeries(windows.originUs(), windows.windowUs(), values, used, off);
+        return compute(windows, PixelPositions.of(xPx, yPx));
     }
 
     /** S_G per window for sub-pixel positions in float. */
     public SharpnessSeries compute(TimeWindows windows, float[] xPx, float[] yPx) {
-        checkLength(windows, xPx.length, yPx.length);
+        return compute(windows, PixelPositions.of(xPx, yPx));
+    }
+
+    private SharpnessSeries compute(TimeWindows windows, PixelPositions pos) {
+        checkLength(windows, pos.length(), pos.length());
         int k = windows.windowCount();
         double[] values = new double[k];
         long used = 0;
@@ -151,7 +127,7 @@ public final class GaussianSharpness {
             int drawn = 0;
             for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                 int i = windows.eventIndex(p);
-                if (splat(xPx[i], yPx[i])) {
+                if (splat(pos.xPx(i), pos.yPx(i))) {
                     used++;
                     drawn++;
                 } else {
@@ -162,7 +138,7 @@ public final class GaussianSharpness {
                 resetSums();
                 for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                     int i = windows.eventIndex(p);
-                    sweep(xPx[i], yPx[i]);
+                    sweep(pos.xPx(i), pos.yPx(i));
                 }
                 values[w] = sweptValue();
             } else {

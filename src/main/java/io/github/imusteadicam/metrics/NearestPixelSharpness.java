@@ -41,7 +41,21 @@ public final class NearestPixelSharpness {
 
     /** S per window for integer pixel positions. */
     public SharpnessSeries compute(TimeWindows windows, int[] xPx, int[] yPx) {
-        checkLength(windows, xPx.length, yPx.length);
+        return compute(windows, PixelPositions.of(xPx, yPx));
+    }
+
+    /** S per window for sub-pixel positions, each rounded to the nearest pixel. */
+    public SharpnessSeries compute(TimeWindows windows, double[] xPx, double[] yPx) {
+        return compute(windows, PixelPositions.of(xPx, yPx));
+    }
+
+    /** S per window for sub-pixel positions in float, each rounded to the nearest pixel. */
+    public SharpnessSeries compute(TimeWindows windows, float[] xPx, float[] yPx) {
+        return compute(windows, PixelPositions.of(xPx, yPx));
+    }
+
+    private SharpnessSeries compute(TimeWindows windows, PixelPositions pos) {
+        checkLength(windows, pos.length(), pos.length());
         int k = windows.windowCount();
         double[] values = new double[k];
         long used = 0;
@@ -53,7 +67,7 @@ public final class NearestPixelSharpness {
             long sumSq = 0;
             for (int p = start; p < end; p++) {
                 int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
+                int cell = cell(pos.xPx(i), pos.yPx(i));
                 if (cell < 0) {
                     off++;
                     continue;
@@ -64,79 +78,7 @@ public final class NearestPixelSharpness {
             }
             for (int p = start; p < end; p++) {
                 int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
-                if (cell >= 0) {
-                    counts[cell] = 0;
-                }
-            }
-            used += sum;
-            values[w] = sum == 0 ? Double.NaN : (double) sumSq / sum;
-        }
-        return new SharpnessSeries(windows.originUs(), windows.windowUs(), values, used, off);
-    }
-
-    /** S per window for sub-pixel positions, each rounded to the nearest pixel. */
-    public SharpnessSeries compute(TimeWindows windows, double[] xPx, double[] yPx) {
-        checkLength(windows, xPx.length, yPx.length);
-        int k = windows.windowCount();
-        double[] values = new double[k];
-        long used = 0;
-        long off = 0;
-        for (int w = 0; w < k; w++) {
-            int start = windows.windowStart(w);
-            int end = windows.windowEnd(w);
-            long sum = 0;
-            long sumSq = 0;
-            for (int p = start; p < end; p++) {
-                int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
-                if (cell < 0) {
-                    off++;
-                    continue;
-                }
-                int c = counts[cell]++;
-                sumSq += 2L * c + 1;
-                sum++;
-            }
-            for (int p = start; p < end; p++) {
-                int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
-                if (cell >= 0) {
-                    counts[cell] = 0;
-                }
-            }
-            used += sum;
-            values[w] = sum == 0 ? Double.NaN : (double) sumSq / sum;
-        }
-        return new SharpnessSeries(windows.originUs(), windows.windowUs(), values, used, off);
-    }
-
-    /** S per window for sub-pixel positions in float, each rounded to the nearest pixel. */
-    public SharpnessSeries compute(TimeWindows windows, float[] xPx, float[] yPx) {
-        checkLength(windows, xPx.length, yPx.length);
-        int k = windows.windowCount();
-        double[] values = new double[k];
-        long used = 0;
-        long off = 0;
-        for (int w = 0; w < k; w++) {
-            int start = windows.windowStart(w);
-            int end = windows.windowEnd(w);
-            long sum = 0;
-            long sumSq = 0;
-            for (int p = start; p < end; p++) {
-                int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
-                if (cell < 0) {
-                    off++;
-                    continue;
-                }
-                int c = counts[cell]++;
-                sumSq += 2L * c + 1;
-                sum++;
-            }
-            for (int p = start; p < end; p++) {
-                int i = windows.eventIndex(p);
-                int cell = cell(xPx[i], yPx[i]);
+                int cell = cell(pos.xPx(i), pos.yPx(i));
                 if (cell >= 0) {
                     counts[cell] = 0;
                 }
@@ -151,17 +93,6 @@ public final class NearestPixelSharpness {
         if (xLength < windows.eventCount() || yLength < windows.eventCount()) {
             throw new IllegalArgumentException("position arrays shorter than the " + windows.eventCount() + " events");
         }
-    }
-
-    /** Canvas index of an integer pixel, or -1 beyond the canvas. */
-    private int cell(int xPx, int yPx) {
-        // long, so positions near Integer.MAX_VALUE cannot wrap into the canvas.
-        long cx = (long) xPx + marginPx;
-        long cy = (long) yPx + marginPx;
-        if (cx < 0 || cx >= canvasWidthPx || cy < 0 || cy >= sensorHeightPx + 2L * marginPx) {
-            return -1;
-        }
-        return (int) cy * canvasWidthPx + (int) cx;
     }
 
     /** Canvas index of the pixel a sub-pixel position rounds to, or -1 beyond the canvas or not finite. */

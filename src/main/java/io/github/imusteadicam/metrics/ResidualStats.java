@@ -23,13 +23,6 @@ import java.util.Locale;
 public record ResidualStats(
         int count, double medianPx, double p95Px, double maxPx, double biasXPx, double biasYPx, double rmsPx) {
 
-    /** Output positions of any primitive type, read as doubles (metrics are not on the hot path). */
-    private interface Positions {
-        double x(int i);
-
-        double y(int i);
-    }
-
     public static ResidualStats compute(
             double[] outXPx, double[] outYPx, double[] truthXPx, double[] truthYPx, int n, byte[] mask) {
         return compute(outXPx, outYPx, truthXPx, truthYPx, n, mask, null);
@@ -40,15 +33,7 @@ public record ResidualStats(
             double[] outXPx, double[] outYPx, double[] truthXPx, double[] truthYPx, int n, byte[] mask,
             double[] scratch) {
         checkLengths(outXPx.length, outYPx.length, truthXPx, truthYPx, n, mask);
-        return compute(new Positions() {
-            public double x(int i) {
-                return outXPx[i];
-            }
-
-            public double y(int i) {
-                return outYPx[i];
-            }
-        }, truthXPx, truthYPx, n, mask, scratch);
+        return compute(PixelPositions.of(outXPx, outYPx), truthXPx, truthYPx, n, mask, scratch);
     }
 
     public static ResidualStats compute(
@@ -60,15 +45,7 @@ public record ResidualStats(
             float[] outXPx, float[] outYPx, double[] truthXPx, double[] truthYPx, int n, byte[] mask,
             double[] scratch) {
         checkLengths(outXPx.length, outYPx.length, truthXPx, truthYPx, n, mask);
-        return compute(new Positions() {
-            public double x(int i) {
-                return outXPx[i];
-            }
-
-            public double y(int i) {
-                return outYPx[i];
-            }
-        }, truthXPx, truthYPx, n, mask, scratch);
+        return compute(PixelPositions.of(outXPx, outYPx), truthXPx, truthYPx, n, mask, scratch);
     }
 
     /** Rounded (integer pixel) output against sub-pixel truth; includes the up-to-0.71 px rounding error. */
@@ -81,18 +58,10 @@ public record ResidualStats(
             int[] outXPx, int[] outYPx, double[] truthXPx, double[] truthYPx, int n, byte[] mask,
             double[] scratch) {
         checkLengths(outXPx.length, outYPx.length, truthXPx, truthYPx, n, mask);
-        return compute(new Positions() {
-            public double x(int i) {
-                return outXPx[i];
-            }
-
-            public double y(int i) {
-                return outYPx[i];
-            }
-        }, truthXPx, truthYPx, n, mask, scratch);
+        return compute(PixelPositions.of(outXPx, outYPx), truthXPx, truthYPx, n, mask, scratch);
     }
 
-    private static ResidualStats compute(Positions out, double[] truthXPx, double[] truthYPx, int n, byte[] mask,
+    private static ResidualStats compute(PixelPositions out, double[] truthXPx, double[] truthYPx, int n, byte[] mask,
                                          double[] scratch) {
         double[] r = scratchFor(scratch, n);
         int c = 0;
@@ -102,8 +71,8 @@ public record ResidualStats(
             if (mask != null && mask[i] == 0) {
                 continue;
             }
-            double dx = out.x(i) - truthXPx[i];
-            double dy = out.y(i) - truthYPx[i];
+            double dx = out.xPx(i) - truthXPx[i];
+            double dy = out.yPx(i) - truthYPx[i];
             sumDx += dx;
             sumDy += dy;
             r[c++] = Math.sqrt(dx * dx + dy * dy);
