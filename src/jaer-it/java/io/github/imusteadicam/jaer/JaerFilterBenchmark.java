@@ -86,6 +86,9 @@ public final class JaerFilterBenchmark {
         entries.add(entry("jAER Steadicam", chip, jaer, sp));
         ImuSteadicam ours = SteadicamTestChips.freshFilter(chip);
         entries.add(entry("ImuSteadicam EXTRAPOLATE", chip, ours, sp));
+        ImuSteadicam paper = SteadicamTestChips.freshFilter(chip);
+        paper.setWarpModel(io.github.imusteadicam.core.warp.WarpModel.PAPER);
+        entries.add(entry("ImuSteadicam PAPER model", chip, paper, sp));
         ImuSteadicam buffered = SteadicamTestChips.freshFilter(chip);
         buffered.setLateEvents(LateEventPolicy.BUFFER);
         entries.add(entry("ImuSteadicam BUFFER", chip, buffered, sp));
