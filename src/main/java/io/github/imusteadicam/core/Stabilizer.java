@@ -280,19 +280,26 @@ public final class Stabilizer {
         final int h = camera.heightPx();
         int i = 0;
         boolean located = false;
+        boolean pieceValid = false;
         while (i < n) {
             final long t = ts[i];
             if (latest) {
                 track.locateNewest(segment);
+                pieceValid = false;
             } else if (!located || !segment.contains(t)) {
                 track.locate(t, segment);
+                pieceValid = false;
             }
             located = true;
             // The sub-pixel path interpolates every event exactly; the rounded path holds the
             // transform over pieces whose error is below maxErrorPx.
             TransformSegment run = segment;
             if (mode != MODE_SUBPIXEL) {
-                segment.narrowTo(t, maxErrorPx, piece);
+                // In-order events usually continue in the next piece: step to it instead of searching.
+                if (!(pieceValid && t >= piece.endUs && segment.advancePiece(piece) && piece.contains(t))) {
+                    segment.narrowTo(t, maxErrorPx, piece);
+                }
+                pieceValid = true;
                 run = piece;
             }
             final long s0 = run.startUs;

@@ -29,6 +29,10 @@ public final class TransformSegment {
      * end of this segment (px); 0 for a constant segment. Bounds the error of a constant transform.
      */
     public float changePx;
+    /** For a piece made by {@link #narrowTo}: its index, the piece count and length of its segment. */
+    private long pieceK;
+    private long pieceM;
+    private double pieceStepUs;
 
     void setConstant(Kind k, long start, long end, float[] src, int off) {
         changePx = 0;
@@ -70,6 +74,8 @@ public final class TransformSegment {
         if (changePx == 0 || span <= 1 || endUs == Long.MAX_VALUE || startUs == Long.MIN_VALUE) {
             sub.startUs = startUs;
             sub.endUs = endUs;
+            sub.pieceK = 0;
+            sub.pieceM = 1;
             System.arraycopy(c, 0, sub.c, 0, 9);
             return;
         }
@@ -83,8 +89,27 @@ public final class TransformSegment {
         while (k < m - 1 && pieceStart(k + 1, m, step) <= tUs) {
             k++;
         }
-        long a0 = pieceStart(k, m, step);
-        long a1 = pieceStart(k + 1, m, step);
+        sub.pieceM = m;
+        sub.pieceStepUs = step;
+        setPiece(k, sub);
+    }
+
+    /**
+     * Moves {@code sub}, a piece of this segment, to the next piece, as {@link #narrowTo} would for a
+     * time in it (events mostly arrive in order, so this saves the search). False after the last piece.
+     */
+    public boolean advancePiece(TransformSegment sub) {
+        if (sub.pieceM <= 1 || sub.pieceK + 1 >= sub.pieceM) {
+            return false;
+        }
+        setPiece(sub.pieceK + 1, sub);
+        return true;
+    }
+
+    private void setPiece(long k, TransformSegment sub) {
+        long a0 = pieceStart(k, sub.pieceM, sub.pieceStepUs);
+        long a1 = pieceStart(k + 1, sub.pieceM, sub.pieceStepUs);
+        sub.pieceK = k;
         sub.startUs = a0;
         sub.endUs = a1;
         float a = (float) ((0.5 * (a0 + a1 - 1) - originUs) * invSpanPerUs);
