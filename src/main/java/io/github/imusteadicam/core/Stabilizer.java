@@ -36,6 +36,8 @@ public final class Stabilizer {
     private TransformTrack track;
     private final TransformSegment segment = new TransformSegment();
     private final TransformSegment piece = new TransformSegment();
+    private final float[] projectiveU = new float[EventWarper.PROJECTIVE_SCRATCH];
+    private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final StabilizerStats stats = new StabilizerStats();
 
     private boolean haveImu;
@@ -317,7 +319,7 @@ public final class Stabilizer {
                 } else if (affine) {
                     EventWarper.warpAffine(in.xPx, in.yPx, i, j, run, outX, outY);
                 } else {
-                    EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY);
+                    EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY, projectiveU, projectiveV);
                 }
             }
             i = j;
