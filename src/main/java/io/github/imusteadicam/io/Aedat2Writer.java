@@ -6,10 +6,8 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.util.List;
 
 /**
@@ -24,11 +22,10 @@ import java.util.List;
  * counted). Events off the pixel array cannot be encoded and are skipped and counted.
  */
 public final class Aedat2Writer implements RecordingWriter {
-    private static final int BUFFER_BYTES = 1 << 20;
     private static final int IMU_BITS = 0x80000C00;
 
-    private final FileChannel channel;
-    private final ByteBuffer buf = ByteBuffer.allocate(BUFFER_BYTES).order(ByteOrder.BIG_ENDIAN);
+    private final ChannelOutput output;
+    private final ByteBuffer buf;
     private final boolean dvs128;
     private final boolean hasImu;
     private final int xMax;
@@ -82,8 +79,8 @@ public final class Aedat2Writer implements RecordingWriter {
         accelLsb = Aedat2Reader.ACCEL_LSB_PER_G[ai];
         axes = ImuAxisConversion.between(info.gyroAxes(), AxisMapping.DAVIS_RAW);
 
-        channel = FileChannel.open(out, StandardOpenOption.CREATE, StandardOpenOption.TRUNCATE_EXISTING,
-                StandardOpenOption.WRITE);
+        output = new ChannelOutput(out, ByteOrder.BIG_ENDIAN);
+        buf = output.buf;
         StringBuilder h = new StringBuilder();
         h.append(Aedat2Reader.MAGIC).append("\r\n");
         h.append("# This is a raw AE data file written by imu-steadicam\r\n");
@@ -140,7 +137,7 @@ public final class Aedat2Writer implements RecordingWriter {
                 break;
             }
             if (tPt <= tImu) {
-                writeBytes(pt.get(k++).payload());
+                output.writeBytes(pt.get(k++).payload());
             } else {
                 writeImu(imu, j++);
             }
@@ -163,7 +160,7 @@ public final class Aedat2Writer implements RecordingWriter {
         while (i < n) {
             int room = (b.capacity() - b.position()) >>> 3;
             if (room == 0) {
-                flush();
+                output.flush();
                 continue;
             }
             final int stop = Math.min(n, i + room);
@@ -213,7 +210,7 @@ public final class Aedat2Writer implements RecordingWriter {
 
     private void writeImu(ImuBatch imu, int j) throws IOException {
         if (buf.remaining() < 56) {
-            flush();
+            output.flush();
         }
         float ax = imu.accelXG[j];
         float ay = imu.accelYG[j];
@@ -255,28 +252,6 @@ public final class Aedat2Writer implements RecordingWriter {
         buf.putInt(t);
     }
 
-    private void writeBytes(byte[] payload) throws IOException {
-        if (payload.length > buf.remaining()) {
-            flush();
-            if (payload.length > buf.capacity()) {
-                ByteBuffer w = ByteBuffer.wrap(payload);
-                while (w.hasRemaining()) {
-                    channel.write(w);
-                }
-                return;
-            }
-        }
-        buf.put(payload);
-    }
-
-    private void flush() throws IOException {
-        buf.flip();
-        while (buf.hasRemaining()) {
-            channel.write(buf);
-        }
-        buf.clear();
-    }
-
     @Override
     public long skippedPassThrough() {
         return skippedPassThrough;
@@ -299,10 +274,6 @@ public final class Aedat2Writer implements RecordingWriter {
 
     @Override
     public void close() throws IOException {
-        try {
-            flush();
-        } finally {
-            channel.close();
-        }
+        output.close();
     }
 }

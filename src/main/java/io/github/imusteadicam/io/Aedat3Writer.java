@@ -6,10 +6,8 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import java.time.ZonedDateTime;
 import java.time.format.DateTimeFormatter;
 
@@ -22,11 +20,10 @@ import java.time.format.DateTimeFormatter;
  * counted.
  */
 public final class Aedat3Writer implements RecordingWriter {
-    private static final int BUFFER_BYTES = 1 << 20;
     private static final short SOURCE_ID = 1;
 
-    private final FileChannel channel;
-    private final ByteBuffer buf = ByteBuffer.allocate(BUFFER_BYTES).order(ByteOrder.LITTLE_ENDIAN);
+    private final ChannelOutput output;
+    private final ByteBuffer buf;
     private final int widthPx;
     private final int heightPx;
     private final ImuAxisConversion axes;
@@ -49,8 +46,8 @@ public final class Aedat3Writer implements RecordingWriter {
             throw new IllegalArgumentException("AEDAT-3.1 addresses have 15 bits; sensor is " + widthPx + "x" + heightPx);
         }
         axes = ImuAxisConversion.between(info.gyroAxes(), AxisMapping.DV_AEDAT4);
-        channel = FileChannel.open(out, StandardOpenOption.CREATE, StandardOpenOption.TRUNCATE_EXISTING,
-                StandardOpenOption.WRITE);
+        output = new ChannelOutput(out, ByteOrder.LITTLE_ENDIAN);
+        buf = output.buf;
         StringBuilder h = new StringBuilder();
         h.append(Aedat3Reader.MAGIC).append("\r\n");
         h.append("#Format: RAW\r\n");
@@ -77,7 +74,7 @@ public final class Aedat3Writer implements RecordingWriter {
         for (RecordingChunk.PassThrough p : chunk.passThrough) {
             byte[] b = p.payload();
             if (Aedat3Reader.FORMAT.equals(p.format()) && b != null && b.length >= Aedat3Reader.PACKET_HEADER_BYTES) {
-                writeBytes(b);
+                output.writeBytes(b);
             } else {
                 skippedPassThrough++;
             }
@@ -104,7 +101,7 @@ public final class Aedat3Writer implements RecordingWriter {
                 break;
             }
             if (b.remaining() < Aedat3Reader.PACKET_HEADER_BYTES + Aedat3Reader.POLARITY_SIZE) {
-                flush();
+                output.flush();
             }
             final int overflow = (int) (ets[i] >>> 31);
             final int headerAt = b.position();
@@ -139,7 +136,7 @@ public final class Aedat3Writer implements RecordingWriter {
         int j = 0;
         while (j < n) {
             if (buf.remaining() < Aedat3Reader.PACKET_HEADER_BYTES + Aedat3Reader.IMU6_SIZE) {
-                flush();
+                output.flush();
             }
             final int overflow = (int) (imu.timestampUs[j] >>> 31);
             final int headerAt = buf.position();
@@ -183,28 +180,6 @@ public final class Aedat3Writer implements RecordingWriter {
         buf.putInt(at + 24, count);
     }
 
-    private void writeBytes(byte[] payload) throws IOException {
-        if (payload.length > buf.remaining()) {
-            flush();
-            if (payload.length > buf.capacity()) {
-                ByteBuffer w = ByteBuffer.wrap(payload);
-                while (w.hasRemaining()) {
-                    channel.write(w);
-                }
-                return;
-            }
-        }
-        buf.put(payload);
-    }
-
-    private void flush() throws IOException {
-        buf.flip();
-        while (buf.hasRemaining()) {
-            channel.write(buf);
-        }
-        buf.clear();
-    }
-
     @Override
     public long skippedPassThrough() {
         return skippedPassThrough;
@@ -217,10 +192,6 @@ public final class Aedat3Writer implements RecordingWriter {
 
     @Override
     public void close() throws IOException {
-        try {
-            flush();
-        } finally {
-            channel.close();
-        }
+        output.close();
     }
 }
