@@ -8,6 +8,7 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.kinematics.HighPassRelaxation;
 import io.github.imusteadicam.core.kinematics.RelaxedOrientation;
 import io.github.imusteadicam.core.kinematics.SaccadeReset;
+import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.EventWarper;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
@@ -39,6 +40,15 @@ public final class Stabilizer {
     private final float[] projectiveU = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final StabilizerStats stats = new StabilizerStats();
+
+    /** {@link #warpEvent}'s piece: its constant warp, its time span and its uncounted events. */
+    private final ConstantWarp eventWarp = new ConstantWarp();
+    private long eventPieceStartUs = Long.MAX_VALUE;
+    private long eventPieceEndUs = Long.MIN_VALUE;
+    private boolean eventSegmentValid;
+    private TransformSegment.Kind eventPieceKind = TransformSegment.Kind.IDENTITY;
+    private int eventPieceEvents;
+    private int eventPieceOff;
 
     private boolean haveImu;
     private long lastImuUs;
@@ -88,6 +98,7 @@ public final class Stabilizer {
         orientation.reset();
         track.clear();
         haveImu = false;
+        forgetEventPiece();
     }
 
     // ---- IMU ------------------------------------------------------------------------------------
@@ -134,6 +145,7 @@ public final class Stabilizer {
             }
         }
         haveImu = true;
+        forgetEventPiece(); // the new knot may change the segment an event piece came from
         lastImuUs = timestampUs;
         lastWx = wx;
         lastWy = wy;
@@ -272,6 +284,7 @@ public final class Stabilizer {
      * handled (time-ordered batches just make longer runs).
      */
     private int walk(EventBatch in, int mode, int[] outX, int[] outY, byte[] flags, float[] subX, float[] subY) {
+        forgetEventPiece(); // walk reuses segment and piece
         final long[] ts = in.timestampUs;
         final int n = in.size;
         final boolean latest = config.timing() == EventTiming.LATEST_SAMPLE;
@@ -316,7 +329,8 @@ public final class Stabilizer {
                 count(segment.kind, j - i);
                 if (truncate) {
                     EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run, outX, outY);
-                } else if (affine) {
+                } else if (affine && EventWarper.fitsFixedPoint(run.c)) {
+                    // (an affine piece out of fixed-point range, far off the array, takes the general loop)
                     EventWarper.warpAffine(in.xPx, in.yPx, i, j, run, outX, outY);
                 } else {
                     EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY, projectiveU, projectiveV);
@@ -335,6 +349,76 @@ public final class Stabilizer {
             case HELD -> stats.held += n;
             case IDENTITY -> stats.beforeImu += n;
         }
+    }
+
+    // ---- single events ----------------------------------------------------------------------------
+
+    /**
+     * Warps one event exactly as {@link #warpInPlace} would (same pieces, same arithmetic) and counts
+     * it. For edges that hold events as objects: they warp each where it lies, in one pass, instead of
+     * copying into a batch and back. Events in time order step from piece to piece. The edge applies
+     * the off-array policy itself (the event is counted as off the array either way).
+     *
+     * @return the stabilized pixel packed as {@code (x << 16) | y} (see {@link ConstantWarp#xOf},
+     *         {@link ConstantWarp#yOf}), or {@link ConstantWarp#OFF_ARRAY}
+     */
+    public int warpEvent(long tUs, int xPx, int yPx) {
+        if (tUs < eventPieceStartUs || tUs >= eventPieceEndUs) {
+            selectEventPiece(tUs);
+        }
+        eventPieceEvents++;
+        int p = eventWarp.map(xPx, yPx);
+        if (p == ConstantWarp.OFF_ARRAY) {
+            eventPieceOff++;
+        }
+        return p;
+    }
+
+    private void selectEventPiece(long t) {
+        countEventPiece();
+        boolean stepped = false;
+        if (config.timing() == EventTiming.LATEST_SAMPLE) {
+            track.locateNewest(segment);
+            segment.narrowTo(t, config.maxTimingErrorPx(), piece);
+        } else if (eventSegmentValid && segment.contains(t)) {
+            // In-order events usually continue in the next piece: step to it instead of searching.
+            stepped = t >= piece.endUs && segment.advancePiece(piece) && piece.contains(t);
+            if (!stepped) {
+                segment.narrowTo(t, config.maxTimingErrorPx(), piece);
+            }
+        } else {
+            track.locate(t, segment);
+            segment.narrowTo(t, config.maxTimingErrorPx(), piece);
+        }
+        eventSegmentValid = true;
+        eventPieceKind = segment.kind;
+        eventPieceStartUs = piece.startUs;
+        eventPieceEndUs = piece.endUs;
+        eventWarp.set(piece, model == WarpModel.PAPER, config.rounding() == Rounding.TRUNCATE,
+                camera.widthPx(), camera.heightPx());
+    }
+
+    /** Adds the current event piece's events to the counts. */
+    private void countEventPiece() {
+        int n = eventPieceEvents;
+        if (n == 0) {
+            return;
+        }
+        int off = eventPieceOff;
+        stats.eventsIn += n;
+        stats.offArray += off;
+        stats.eventsOut += config.offArrayPolicy() == OffArrayPolicy.DROP ? n - off : n;
+        count(eventPieceKind, n);
+        eventPieceEvents = 0;
+        eventPieceOff = 0;
+    }
+
+    /** Counts the event piece and forgets it: the next event selects its piece afresh. */
+    private void forgetEventPiece() {
+        countEventPiece();
+        eventSegmentValid = false;
+        eventPieceStartUs = Long.MAX_VALUE;
+        eventPieceEndUs = Long.MIN_VALUE;
     }
 
     // ---- state for edges ------------------------------------------------------------------------
@@ -370,6 +454,7 @@ public final class Stabilizer {
 
     /** The running counts (live object; resets counted across reconfiguration). */
     public StabilizerStats stats() {
+        countEventPiece();
         stats.resets = resetsBefore + orientation.resetCount();
         return stats;
     }

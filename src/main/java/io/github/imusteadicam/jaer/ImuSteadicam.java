@@ -66,7 +66,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     private String calibrationText = "not calibrated";
     private String lastLoggedState = "";
 
-    private volatile String status = "waiting for events";
+    /** The state's sentence, made once per change of state (formatting it per packet cost ns per event). */
+    private volatile String stateText = "waiting for events";
+    private volatile boolean stabilizing;
     private volatile OverlaySnapshot snapshot = OverlaySnapshot.EMPTY;
     private final TransformOverlay overlay = new TransformOverlay();
 
@@ -271,23 +273,19 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
                 }
             }
         }
-        String state;
-        String text;
-        if (engine.presence.noImu()) {
-            state = "noImu";
-            text = engine.presence.message(chip.getClass().getSimpleName());
-        } else if (!stab.hasImu()) {
-            state = "waiting";
-            text = "waiting for IMU samples (events pass unchanged until the first)";
-        } else {
-            state = "stabilizing";
-            text = "stabilizing: " + engine.summary();
-        }
-        status = text;
+        String state = engine.presence.noImu() ? "noImu" : stab.hasImu() ? "stabilizing" : "waiting";
         if (!state.equals(lastLoggedState)) {
             lastLoggedState = state;
+            String text = switch (state) {
+                case "noImu" -> engine.presence.message(chip.getClass().getSimpleName());
+                case "waiting" -> "waiting for IMU samples (events pass unchanged until the first)";
+                default -> "stabilizing";
+            };
+            stateText = text;
             log.log(state.equals("noImu") ? Level.WARNING : Level.INFO, "ImuSteadicam: " + text);
         }
+        stabilizing = state.equals("stabilizing");
+        String text = stateText;
         snapshot = makeSnapshot(stab, state, text);
     }
 
@@ -339,7 +337,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     /** What the filter is doing, in one sentence: stabilizing with counts, waiting for IMU, or passing through and why. */
     public String getStatus() {
-        return status;
+        PacketStabilizer e = engine;
+        // The counts are read from the filtering thread's engine as they are: fine for a status line.
+        return stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
     }
 
     // ---- GUI properties ---------------------------------------------------------------------------

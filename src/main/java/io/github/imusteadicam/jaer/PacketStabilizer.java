@@ -3,6 +3,7 @@ package io.github.imusteadicam.jaer;
 import eu.seebetter.ini.chips.davis.imu.IMUSample;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import java.util.Arrays;
 import java.util.Iterator;
@@ -250,17 +251,66 @@ final class PacketStabilizer {
     }
 
     /**
-     * Events per copy-warp-write round: the second visit of each event object (the write-back) then
-     * finds it still in the CPU cache, and the batch stays small.
+     * The usual path (IMU first, or no IMU): one pass over the event objects, each warped where it
+     * lies with the transform at its own time ({@link Stabilizer#warpEvent}); no copy into a batch
+     * and back, which cost as much as the warp itself.
      */
-    static final int CHUNK_EVENTS = 2048;
-
     private EventPacket<? extends BasicEvent> inPlace(EventPacket<? extends BasicEvent> in, boolean legacy) {
+        final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
+        final TimestampUnwrapper clock = eventClock;
+        final Stabilizer st = stabilizer;
+        final boolean warp = st.hasImu();
+        final int ym1 = sizeYm1;
+        final EventExtractor2D ex = extractor;
+        int n = 0;
         int off = 0;
-        for (int from = 0; from < size; from += CHUNK_EVENTS) {
-            off += inPlaceChunk(in, legacy, from, Math.min(size, from + CHUNK_EVENTS));
+        long firstUs = 0;
+        long t = Long.MIN_VALUE;
+        long newest = newestEventUs;
+        for (int i = 0; i < size; i++) {
+            BasicEvent e = el[i];
+            if (e.isFilteredOut() || (legacy && !((ApsDvsEvent) e).isDVSEvent())) {
+                continue;
+            }
+            t = clock.unwrap(e.timestamp);
+            if (clock.jumped()) {
+                t = eventJump();
+            }
+            if (n++ == 0) {
+                firstUs = t;
+            }
+            newest = Math.max(newest, t);
+            if (!warp) {
+                continue;
+            }
+            int p = st.warpEvent(t, e.x, ym1 - e.y);
+            if (p == ConstantWarp.OFF_ARRAY) {
+                e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
+                off++;
+                continue;
+            }
+            short x = (short) ConstantWarp.xOf(p);
+            short y = (short) (ym1 - ConstantWarp.yOf(p));
+            if (x != e.x || y != e.y) {
+                e.x = x;
+                e.y = y;
+                if (ex != null) {
+                    e.address = ex.getAddressFromCell(x, y, e.getType());
+                }
+            }
         }
+        newestEventUs = newest;
+        eventsIn += n;
+        if (!warp) {
+            if (n > 0 && presence.events(n, firstUs, t)) {
+                noImuDecidedNow = true;
+            }
+            passedThrough += n;
+            eventsOut += n;
+            return in;
+        }
+        eventsOut += n - off;
         if (offArrayPolicy == OffArrayPolicy.DROP) {
             offArrayDropped += off;
             if (off > 0) {
@@ -270,48 +320,6 @@ final class PacketStabilizer {
             offArrayFlagged += off;
         }
         return in;
-    }
-
-    /** Copies, warps and writes back the packet's events [from, to); returns how many left the array. */
-    private int inPlaceChunk(EventPacket<? extends BasicEvent> in, boolean legacy, int from, int to) {
-        int n = copyIn(in, legacy, 0, from, to);
-        if (n == 0) {
-            return 0;
-        }
-        eventsIn += n;
-        if (passThrough(n) || !stabilizer.hasImu()) {
-            passedThrough += n;
-            eventsOut += n;
-            return 0;
-        }
-        stabilizer.warpInPlace(batch);
-        final BasicEvent[] el = in.getElementData();
-        final int[] xs = batch.xPx;
-        final int[] ys = batch.yPx;
-        final byte[] flags = batch.flags;
-        final int[] src = source;
-        final int ym1 = sizeYm1;
-        final EventExtractor2D ex = extractor;
-        int off = 0;
-        for (int k = 0; k < n; k++) {
-            BasicEvent e = el[src[k]];
-            if (flags[k] != 0) {
-                e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
-                off++;
-                continue;
-            }
-            short x = (short) xs[k];
-            short y = (short) (ym1 - ys[k]);
-            if (x != e.x || y != e.y) {
-                e.x = x;
-                e.y = y;
-                if (ex != null) {
-                    e.address = ex.getAddressFromCell(x, y, e.getType());
-                }
-            }
-        }
-        eventsOut += n - off;
-        return off;
     }
 
     /** Removes the filtered-out events by moving the kept event objects forward (no object is lost). */

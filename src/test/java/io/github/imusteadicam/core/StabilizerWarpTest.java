@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
+import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.Rounding;
@@ -189,6 +190,53 @@ class StabilizerWarpTest {
                 }
                 // Only events within maxErr of a pixel boundary can round differently: at most about 4 maxErr of them.
                 assertTrue(differ <= 4 * maxErr * n + 10, model + " " + maxErr + ": " + differ + " differ");
+            }
+        }
+    }
+
+    @Test
+    void singleEventWarpGivesTheBatchWarpsPixelsAndCounts() {
+        for (WarpModel model : WarpModel.values()) {
+            for (Rounding rounding : Rounding.values()) {
+                for (EventTiming timing : EventTiming.values()) {
+                    StabilizerConfig cfg = exact().setWarpModel(model).setRounding(rounding).setTiming(timing)
+                            .setOffArrayPolicy(OffArrayPolicy.FLAG);
+                    Stabilizer batchSt = new Stabilizer(cfg);
+                    Stabilizer eventSt = new Stabilizer(cfg);
+                    for (long t = 0; t <= 100_000; t += 1000) {
+                        double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
+                        batchSt.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+                        eventSt.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+                    }
+                    Random rnd = new Random(3);
+                    int n = 60_000;
+                    EventBatch b = new EventBatch(n);
+                    for (int i = 0; i < n; i++) {
+                        // in order up to 2 ms past the newest sample (extrapolated), with a stretch out of order
+                        long t = i < 50_000 ? 2L * i : rnd.nextInt(102_000);
+                        b.add(t, rnd.nextInt(240), rnd.nextInt(180), true);
+                    }
+                    int[] x0 = b.xPx.clone();
+                    int[] y0 = b.yPx.clone();
+                    batchSt.warpInPlace(b);
+                    int off = 0;
+                    for (int i = 0; i < n; i++) {
+                        int p = eventSt.warpEvent(b.timestampUs[i], x0[i], y0[i]);
+                        String what = model + " " + rounding + " " + timing + " event " + i;
+                        if (p == ConstantWarp.OFF_ARRAY) {
+                            off++;
+                            assertEquals(EventBatch.FLAG_OFF_ARRAY, b.flags[i], what);
+                        } else {
+                            assertEquals(0, b.flags[i], what);
+                            assertEquals(b.xPx[i], ConstantWarp.xOf(p), what);
+                            assertEquals(b.yPx[i], ConstantWarp.yOf(p), what);
+                        }
+                    }
+                    assertTrue(off > 0, "the shake moves some events off the array");
+                    StabilizerStats a = batchSt.stats();
+                    StabilizerStats e = eventSt.stats();
+                    assertEquals(a.toString(), e.toString());
+                }
             }
         }
     }

@@ -1,0 +1,90 @@
+package io.github.imusteadicam.core.warp;
+
+/**
+ * One piece's constant transform, prepared for warping single events: the scalar twin of the
+ * {@link EventWarper} loops, with the same arithmetic so that an event gets exactly the same pixel
+ * either way. For edges that hold events as objects and warp them where they lie.
+ */
+public final class ConstantWarp {
+    /** Returned by {@link #map} for an event that lands off the array. */
+    public static final int OFF_ARRAY = -1;
+
+    /** 16.16 fixed-point affine (PAPER within range), else the float homography; or truncation (comparisons). */
+    private boolean fixedPoint;
+    private boolean truncated;
+    private int k0, k1, k2, k3, k4, k5;
+    private float c0, c1, c2, c3, c4, c5, c6, c7, c8;
+    private int wMax;
+    private int hMax;
+
+    /** Takes the coefficients of {@code piece} (a constant piece from {@link TransformSegment#narrowTo}). */
+    public void set(TransformSegment piece, boolean affine, boolean truncate, int widthPx, int heightPx) {
+        final float[] c = piece.c;
+        wMax = widthPx - 1;
+        hMax = heightPx - 1;
+        c0 = c[0];
+        c1 = c[1];
+        c2 = c[2];
+        c3 = c[3];
+        c4 = c[4];
+        c5 = c[5];
+        c6 = c[6];
+        c7 = c[7];
+        c8 = c[8];
+        truncated = truncate;
+        fixedPoint = affine && EventWarper.fitsFixedPoint(c);
+        if (fixedPoint) {
+            k0 = EventWarper.fixed(c[0]);
+            k1 = EventWarper.fixed(c[1]);
+            k2 = EventWarper.fixed(c[2] + 0.5f);
+            k3 = EventWarper.fixed(c[3]);
+            k4 = EventWarper.fixed(c[4]);
+            k5 = EventWarper.fixed(c[5] + 0.5f);
+        }
+    }
+
+    /**
+     * The warped pixel of (xPx, yPx) packed as {@code (u << 16) | v}, or {@link #OFF_ARRAY}. Rounded
+     * to the nearest pixel (truncated in the comparison mode), exactly as the batch loops.
+     */
+    public int map(int xPx, int yPx) {
+        // Kept small so that the JIT inlines it into the edge's per-event loop.
+        if (truncated) {
+            return mapTruncated(xPx, yPx);
+        }
+        final int u;
+        final int v;
+        if (fixedPoint) {
+            u = (k0 * xPx + k1 * yPx + k2) >> EventWarper.FIXED_BITS;
+            v = (k3 * xPx + k4 * yPx + k5) >> EventWarper.FIXED_BITS;
+        } else {
+            float x = xPx;
+            float y = yPx;
+            float r = 1f / (c6 * x + c7 * y + c8);
+            u = (int) ((c0 * x + c1 * y + c2) * r + EventWarper.ROUND_BIAS) - EventWarper.INT_BIAS;
+            v = (int) ((c3 * x + c4 * y + c5) * r + EventWarper.ROUND_BIAS) - EventWarper.INT_BIAS;
+        }
+        return pack(u, v);
+    }
+
+    private int mapTruncated(int xPx, int yPx) {
+        float x = xPx;
+        float y = yPx;
+        float w = c6 * x + c7 * y + c8;
+        return pack((int) ((c0 * x + c1 * y + c2) / w), (int) ((c3 * x + c4 * y + c5) / w));
+    }
+
+    private int pack(int u, int v) {
+        return (u | v | (wMax - u) | (hMax - v)) < 0 ? OFF_ARRAY : (u << 16) | v;
+    }
+
+    /** The x pixel of a packed result of {@link #map}. */
+    public static int xOf(int packed) {
+        return packed >>> 16;
+    }
+
+    /** The y pixel of a packed result of {@link #map}. */
+    public static int yOf(int packed) {
+        return packed & 0xffff;
+    }
+}
