@@ -41,10 +41,8 @@ public final class Stabilizer {
     private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final StabilizerStats stats = new StabilizerStats();
 
-    /** {@link #warpEvent}'s piece: its constant warp, its time span and its uncounted events. */
+    /** {@link #selectPiece}'s piece: its constant warp and its events not counted yet. */
     private final ConstantWarp eventWarp = new ConstantWarp();
-    private long eventPieceStartUs = Long.MAX_VALUE;
-    private long eventPieceEndUs = Long.MIN_VALUE;
     private boolean eventSegmentValid;
     private TransformSegment.Kind eventPieceKind = TransformSegment.Kind.IDENTITY;
     private int eventPieceEvents;
@@ -354,24 +352,26 @@ public final class Stabilizer {
     // ---- single events ----------------------------------------------------------------------------
 
     /**
-     * Warps one event exactly as {@link #warpInPlace} would (same pieces, same arithmetic) and counts
-     * it. For edges that hold events as objects: they warp each where it lies, in one pass, instead of
-     * copying into a batch and back. Events in time order step from piece to piece. The edge applies
-     * the off-array policy itself (the event is counted as off the array either way).
-     *
-     * @return the stabilized pixel packed as {@code (x << 16) | y} (see {@link ConstantWarp#xOf},
-     *         {@link ConstantWarp#yOf}), or {@link ConstantWarp#OFF_ARRAY}
+     * For edges that hold events as objects and warp each where it lies, in one pass: the constant
+     * warp of the piece that holds time {@code tUs}, valid for events in [{@link ConstantWarp#startUs},
+     * {@link ConstantWarp#endUs}). Its {@link ConstantWarp#map} gives exactly the pixel {@link #warpInPlace}
+     * would (same pieces, same arithmetic). The edge loops over the events of the piece with the warp
+     * in hand (so the JIT keeps its coefficients in registers), then reports them with
+     * {@link #countWarped} before it selects the next piece. Events in time order step from piece to
+     * piece. The returned object is reused: it is valid until the next call or IMU sample.
      */
-    public int warpEvent(long tUs, int xPx, int yPx) {
-        if (tUs < eventPieceStartUs || tUs >= eventPieceEndUs) {
-            selectEventPiece(tUs);
-        }
-        eventPieceEvents++;
-        int p = eventWarp.map(xPx, yPx);
-        if (p == ConstantWarp.OFF_ARRAY) {
-            eventPieceOff++;
-        }
-        return p;
+    public ConstantWarp selectPiece(long tUs) {
+        selectEventPiece(tUs);
+        return eventWarp;
+    }
+
+    /**
+     * Counts the events an edge warped with the piece last returned by {@link #selectPiece}, of which
+     * {@code offArray} left the array (the edge applies the off-array policy itself).
+     */
+    public void countWarped(int events, int offArray) {
+        eventPieceEvents += events;
+        eventPieceOff += offArray;
     }
 
     private void selectEventPiece(long t) {
@@ -392,8 +392,6 @@ public final class Stabilizer {
         }
         eventSegmentValid = true;
         eventPieceKind = segment.kind;
-        eventPieceStartUs = piece.startUs;
-        eventPieceEndUs = piece.endUs;
         eventWarp.set(piece, model == WarpModel.PAPER, config.rounding() == Rounding.TRUNCATE,
                 camera.widthPx(), camera.heightPx());
     }
@@ -417,8 +415,7 @@ public final class Stabilizer {
     private void forgetEventPiece() {
         countEventPiece();
         eventSegmentValid = false;
-        eventPieceStartUs = Long.MAX_VALUE;
-        eventPieceEndUs = Long.MIN_VALUE;
+        eventWarp.invalidate();
     }
 
     // ---- state for edges ------------------------------------------------------------------------

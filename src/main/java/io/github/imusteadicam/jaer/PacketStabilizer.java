@@ -202,12 +202,7 @@ final class PacketStabilizer {
 
     /** Copies the packet's DVS events (not filtered out) into the batch after {@code base}; returns how many. */
     private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base) {
-        return copyIn(in, legacy, base, 0, in.getSize());
-    }
-
-    /** As {@link #copyIn(EventPacket, boolean, int)} for the packet's events [from, to). */
-    private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base, int from, int to) {
-        final int size = to - from;
+        final int size = in.getSize();
         batch.ensureCapacity(base + size);
         if (source.length < base + size) {
             source = Arrays.copyOf(source, Math.max(base + size, source.length * 2));
@@ -220,11 +215,8 @@ final class PacketStabilizer {
         final int ym1 = sizeYm1;
         final TimestampUnwrapper clock = eventClock;
         int n = base;
-        for (int i = from; i < to; i++) {
+        for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
             BasicEvent e = el[i];
-            if (e.isFilteredOut() || (legacy && !((ApsDvsEvent) e).isDVSEvent())) {
-                continue;
-            }
             long t = clock.unwrap(e.timestamp);
             if (clock.jumped()) {
                 t = eventJump();
@@ -252,64 +244,78 @@ final class PacketStabilizer {
 
     /**
      * The usual path (IMU first, or no IMU): one pass over the event objects, each warped where it
-     * lies with the transform at its own time ({@link Stabilizer#warpEvent}); no copy into a batch
-     * and back, which cost as much as the warp itself.
+     * lies with the transform at its own time; no copy into a batch and back, which cost as much as
+     * the warp itself.
      */
     private EventPacket<? extends BasicEvent> inPlace(EventPacket<? extends BasicEvent> in, boolean legacy) {
+        if (!stabilizer.hasImu()) {
+            return passUnchanged(in, legacy);
+        }
         final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
         final TimestampUnwrapper clock = eventClock;
         final Stabilizer st = stabilizer;
-        final boolean warp = st.hasImu();
         final int ym1 = sizeYm1;
         final EventExtractor2D ex = extractor;
+        long newest = newestEventUs;
         int n = 0;
         int off = 0;
-        long firstUs = 0;
-        long t = Long.MIN_VALUE;
-        long newest = newestEventUs;
-        for (int i = 0; i < size; i++) {
-            BasicEvent e = el[i];
-            if (e.isFilteredOut() || (legacy && !((ApsDvsEvent) e).isDVSEvent())) {
-                continue;
+        int i = nextDvs(el, legacy, 0, size);
+        long t = 0;
+        boolean haveT = false; // el[i]'s time is already unwrapped into t
+        boolean jumped = false;
+        while (i < size) {
+            if (!haveT) {
+                t = clock.unwrap(el[i].timestamp);
+                jumped = clock.jumped();
             }
-            t = clock.unwrap(e.timestamp);
-            if (clock.jumped()) {
-                t = eventJump();
-            }
-            if (n++ == 0) {
-                firstUs = t;
+            if (jumped) {
+                t = eventJump(); // may reset the stabilizer: the piece below is selected afresh
             }
             newest = Math.max(newest, t);
-            if (!warp) {
-                continue;
-            }
-            int p = st.warpEvent(t, e.x, ym1 - e.y);
-            if (p == ConstantWarp.OFF_ARRAY) {
-                e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
-                off++;
-                continue;
-            }
-            short x = (short) ConstantWarp.xOf(p);
-            short y = (short) (ym1 - ConstantWarp.yOf(p));
-            if (x != e.x || y != e.y) {
-                e.x = x;
-                e.y = y;
-                if (ex != null) {
-                    e.address = ex.getAddressFromCell(x, y, e.getType());
+            // One piece at a time: its warp stays in registers while its events go by.
+            final ConstantWarp w = st.selectPiece(t);
+            final long s0 = w.startUs();
+            final long s1 = w.endUs();
+            int pieceN = 0;
+            int pieceOff = 0;
+            haveT = false;
+            while (true) {
+                BasicEvent e = el[i];
+                pieceN++;
+                int p = w.map(e.x, ym1 - e.y);
+                if (p == ConstantWarp.OFF_ARRAY) {
+                    e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
+                    pieceOff++;
+                } else {
+                    short x = (short) ConstantWarp.xOf(p);
+                    short y = (short) (ym1 - ConstantWarp.yOf(p));
+                    if (x != e.x || y != e.y) {
+                        e.x = x;
+                        e.y = y;
+                        if (ex != null) {
+                            e.address = ex.getAddressFromCell(x, y, e.getType());
+                        }
+                    }
                 }
+                i = nextDvs(el, legacy, i + 1, size);
+                if (i >= size) {
+                    break;
+                }
+                t = clock.unwrap(el[i].timestamp);
+                jumped = clock.jumped();
+                if (jumped || t < s0 || t >= s1) {
+                    haveT = true;
+                    break;
+                }
+                newest = Math.max(newest, t);
             }
+            st.countWarped(pieceN, pieceOff);
+            n += pieceN;
+            off += pieceOff;
         }
         newestEventUs = newest;
         eventsIn += n;
-        if (!warp) {
-            if (n > 0 && presence.events(n, firstUs, t)) {
-                noImuDecidedNow = true;
-            }
-            passedThrough += n;
-            eventsOut += n;
-            return in;
-        }
         eventsOut += n - off;
         if (offArrayPolicy == OffArrayPolicy.DROP) {
             offArrayDropped += off;
@@ -319,6 +325,25 @@ final class PacketStabilizer {
         } else {
             offArrayFlagged += off;
         }
+        return in;
+    }
+
+    /** Index of the first event in [from, size) to warp: not filtered out, and a DVS event on the legacy path. */
+    private static int nextDvs(BasicEvent[] el, boolean legacy, int from, int size) {
+        int i = from;
+        while (i < size && (el[i].isFilteredOut() || (legacy && !((ApsDvsEvent) el[i]).isDVSEvent()))) {
+            i++;
+        }
+        return i;
+    }
+
+    /** Before any IMU: events pass unchanged, but their times still feed the clock and the no-IMU detector. */
+    private EventPacket<? extends BasicEvent> passUnchanged(EventPacket<? extends BasicEvent> in, boolean legacy) {
+        int n = copyIn(in, legacy, 0);
+        eventsIn += n;
+        passThrough(n);
+        passedThrough += n;
+        eventsOut += n;
         return in;
     }
 

@@ -220,11 +220,24 @@ class StabilizerWarpTest {
                     int[] y0 = b.yPx.clone();
                     batchSt.warpInPlace(b);
                     int off = 0;
+                    ConstantWarp w = null;
+                    int pieceN = 0;
+                    int pieceOff = 0;
                     for (int i = 0; i < n; i++) {
-                        int p = eventSt.warpEvent(b.timestampUs[i], x0[i], y0[i]);
+                        long t = b.timestampUs[i];
+                        if (w == null || t < w.startUs() || t >= w.endUs()) {
+                            eventSt.countWarped(pieceN, pieceOff);
+                            pieceN = 0;
+                            pieceOff = 0;
+                            w = eventSt.selectPiece(t);
+                            assertTrue(t >= w.startUs() && t < w.endUs(), "the piece holds the time it was selected for");
+                        }
+                        pieceN++;
+                        int p = w.map(x0[i], y0[i]);
                         String what = model + " " + rounding + " " + timing + " event " + i;
                         if (p == ConstantWarp.OFF_ARRAY) {
                             off++;
+                            pieceOff++;
                             assertEquals(EventBatch.FLAG_OFF_ARRAY, b.flags[i], what);
                         } else {
                             assertEquals(0, b.flags[i], what);
@@ -232,6 +245,7 @@ class StabilizerWarpTest {
                             assertEquals(b.yPx[i], ConstantWarp.yOf(p), what);
                         }
                     }
+                    eventSt.countWarped(pieceN, pieceOff);
                     assertTrue(off > 0, "the shake moves some events off the array");
                     StabilizerStats a = batchSt.stats();
                     StabilizerStats e = eventSt.stats();

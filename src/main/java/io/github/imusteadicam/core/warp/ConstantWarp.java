@@ -14,12 +14,16 @@ public final class ConstantWarp {
     private boolean truncated;
     private int k0, k1, k2, k3, k4, k5;
     private float c0, c1, c2, c3, c4, c5, c6, c7, c8;
+    private long startUs = Long.MAX_VALUE;
+    private long endUs = Long.MIN_VALUE;
     private int wMax;
     private int hMax;
 
     /** Takes the coefficients of {@code piece} (a constant piece from {@link TransformSegment#narrowTo}). */
     public void set(TransformSegment piece, boolean affine, boolean truncate, int widthPx, int heightPx) {
         final float[] c = piece.c;
+        startUs = piece.startUs;
+        endUs = piece.endUs;
         wMax = widthPx - 1;
         hMax = heightPx - 1;
         c0 = c[0];
@@ -41,6 +45,22 @@ public final class ConstantWarp {
             k4 = EventWarper.fixed(c[4]);
             k5 = EventWarper.fixed(c[5] + 0.5f);
         }
+    }
+
+    /** Makes the time span empty, so that no event falls in it until the next {@link #set}. */
+    public void invalidate() {
+        startUs = Long.MAX_VALUE;
+        endUs = Long.MIN_VALUE;
+    }
+
+    /** First event time of the piece, us. */
+    public long startUs() {
+        return startUs;
+    }
+
+    /** Event time the piece ends before, us. */
+    public long endUs() {
+        return endUs;
     }
 
     /**
