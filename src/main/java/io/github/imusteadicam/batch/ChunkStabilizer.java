@@ -11,8 +11,9 @@ import java.util.List;
  * Drives a {@link Stabilizer} with a recording's chunks in file order: each chunk's IMU samples are fed
  * first, then its events are warped. With hold-back on, the records newer than the newest IMU sample
  * (delay-corrected) are kept until the next chunk has brought the IMU that covers them, so that they
- * are interpolated instead of extrapolated; the chunk returned for writing then holds only records up
- * to that time, which keeps every output stream in time order across chunks.
+ * are interpolated instead of extrapolated; the chunks returned for writing then hold only records up
+ * to that time, which keeps every output stream in time order across chunks. Held records that the
+ * next chunk's IMU covers are returned as a chunk of their own before it (no copy of the chunk).
  *
  * <p>Bounded memory: at most {@code maxHeldEvents} events (and the pass-through records beside them)
  * are held; when more would be, or before the first IMU sample, nothing is held back.
@@ -39,7 +40,12 @@ public final class ChunkStabilizer {
     private ImuListener listener;
     private BeforeWarp beforeWarp;
     private RecordingChunk held = new RecordingChunk(1024, 64);
-    private RecordingChunk merged = new RecordingChunk(1024, 64);
+    /** Where {@link #held} goes when it is released or flushed, so that the next held records find an empty chunk. */
+    private RecordingChunk spare = new RecordingChunk(1024, 64);
+    /** Held records merged with the next chunk, when that chunk's IMU does not yet cover all of them. */
+    private final RecordingChunk merged = new RecordingChunk(1024, 64);
+    private RecordingChunk released;
+    private RecordingChunk current;
     private final List<RecordingChunk.PassThrough> keep = new ArrayList<>();
 
     public ChunkStabilizer(Stabilizer stabilizer, boolean holdBack) {
@@ -70,41 +76,66 @@ public final class ChunkStabilizer {
     }
 
     /**
-     * Feeds {@code in}'s IMU and warps what can be warped. Returns the chunk to write: {@code in} itself
-     * (changed in place) or an internal one; valid until the next call.
+     * Feeds {@code in}'s IMU and decides what can be warped now; then call {@link #next} until it
+     * returns null and write each chunk it returns, in that order.
      */
-    public RecordingChunk process(RecordingChunk in) {
+    public void process(RecordingChunk in) {
         feed(in.imu);
-        RecordingChunk work = in;
-        if (!isEmpty(held)) {
-            merged.clear();
-            append(merged, held);
-            append(merged, in);
-            held.clear();
-            work = merged;
-        }
         long cut = Long.MAX_VALUE;
         if (holdBack && stabilizer.hasImu()) {
             cut = stabilizer.interpolatedUntilUs();
-            if (countAfter(work.events, cut) > maxHeldEvents) {
-                cut = Long.MAX_VALUE;
+        }
+        RecordingChunk work = in;
+        released = null;
+        if (!isEmpty(held)) {
+            if (before(held, cut)) {
+                // the new IMU covers everything held: write it as a chunk of its own, no copy of in
+                released = held;
+                held = spare;
+                spare = released;
+                held.clear();
+            } else {
+                merged.clear();
+                append(merged, held);
+                append(merged, in);
+                held.clear();
+                work = merged;
             }
+        }
+        if (cut != Long.MAX_VALUE && countAfter(work.events, cut) > maxHeldEvents) {
+            cut = Long.MAX_VALUE;
         }
         if (cut != Long.MAX_VALUE) {
             splitAfter(work, cut, held);
         }
-        warp(work.events);
-        return work;
+        current = work;
     }
 
-    /** At the end of the input: warps and returns everything still held (possibly empty). */
-    public RecordingChunk flush() {
-        RecordingChunk out = held;
-        held = merged;
-        merged = out;
+    /**
+     * The next chunk to write after {@link #process} or {@link #flush}, warped now, or null when there
+     * is none; valid until the call after next.
+     */
+    public RecordingChunk next() {
+        RecordingChunk c = released != null ? released : current;
+        if (c == null) {
+            return null;
+        }
+        if (c == released) {
+            released = null;
+        } else {
+            current = null;
+        }
+        warp(c.events);
+        return c;
+    }
+
+    /** At the end of the input: makes everything still held (possibly empty) the chunk {@link #next} returns. */
+    public void flush() {
+        released = null;
+        current = held;
+        held = spare;
+        spare = current;
         held.clear();
-        warp(out.events);
-        return out;
     }
 
     private void warp(EventBatch events) {
@@ -123,6 +154,22 @@ public final class ChunkStabilizer {
                         stabilizer);
             }
         }
+    }
+
+    /** Whether every record of {@code c} is before {@code cut} (IMU samples at or before it). */
+    private static boolean before(RecordingChunk c, long cut) {
+        if (c.events.size > 0 && c.events.timestampUs[c.events.size - 1] >= cut) {
+            return false;
+        }
+        if (c.imu.size > 0 && c.imu.timestampUs[c.imu.size - 1] > cut) {
+            return false;
+        }
+        for (RecordingChunk.PassThrough p : c.passThrough) {
+            if (p.timestampUs() >= cut) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private static boolean isEmpty(RecordingChunk c) {

@@ -115,7 +115,8 @@ public final class FileStabilization {
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
         long warpNs = 0;
-        long writeNs = 0;
+        // warp, write: added to by writeAll
+        long[] timing = new long[2];
         long passThrough = 0;
         long skipped;
         try (RecordingReader r = RecordingFiles.open(in)) {
@@ -129,28 +130,20 @@ public final class FileStabilization {
                     if (!more) {
                         break;
                     }
-                    RecordingChunk done = feeder.process(chunk);
+                    feeder.process(chunk);
                     long t2 = System.nanoTime();
-                    passThrough += done.passThrough.size();
-                    w.write(done);
-                    long t3 = System.nanoTime();
                     warpNs += t2 - t1;
-                    writeNs += t3 - t2;
+                    passThrough += writeAll(feeder, w, timing);
                     if (s.progressBytes() != null) {
                         s.progressBytes().accept(r.position());
                     }
                 }
-                long t1 = System.nanoTime();
-                RecordingChunk rest = feeder.flush();
-                long t2 = System.nanoTime();
-                passThrough += rest.passThrough.size();
-                w.write(rest);
-                warpNs += t2 - t1;
-                writeNs += System.nanoTime() - t2;
+                feeder.flush();
+                passThrough += writeAll(feeder, w, timing);
             } finally {
                 long t = System.nanoTime();
                 w.close();
-                writeNs += System.nanoTime() - t;
+                timing[1] += System.nanoTime() - t;
             }
             skipped = w.skippedPassThrough();
             if (r instanceof Aedat2Reader a2 && a2.droppedIncompleteImuSamples() > 0) {
@@ -169,7 +162,24 @@ public final class FileStabilization {
             notes.add(skipped + " pass-through record(s) of " + inFormat + " cannot be written as " + outFormat + " and were left out");
         }
         return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, copy(st), passThrough - skipped, skipped,
-                readNs, warpNs, writeNs, System.nanoTime() - start, notes);
+                readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
+    }
+
+    /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
+    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing) throws IOException {
+        int passThrough = 0;
+        while (true) {
+            long t0 = System.nanoTime();
+            RecordingChunk done = feeder.next();
+            long t1 = System.nanoTime();
+            timing[0] += t1 - t0;
+            if (done == null) {
+                return passThrough;
+            }
+            passThrough += done.passThrough.size();
+            w.write(done);
+            timing[1] += System.nanoTime() - t1;
+        }
     }
 
     private static io.github.imusteadicam.core.StabilizerStats copy(Stabilizer st) {

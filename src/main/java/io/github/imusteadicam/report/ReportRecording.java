@@ -96,18 +96,25 @@ public final class ReportRecording {
             if (r.originUs == Long.MIN_VALUE) {
                 r.originUs = first(chunk);
             }
-            RecordingChunk done = feeder.process(chunk);
-            r.addWarped(done.events, mark[0], mark[1]);
-            mark[0] = mark[1] = r.events;
+            feeder.process(chunk);
+            addWarped(feeder, r, mark);
             if (lastTime(chunk) - r.originUs > toUs) {
                 more = false;
             }
         }
-        RecordingChunk rest = feeder.flush();
-        r.addWarped(rest.events, mark[0], mark[1]);
+        feeder.flush();
+        addWarped(feeder, r, mark);
         r.stats = new StabilizerStats();
         r.stats.add(st.stats());
         return r;
+    }
+
+    /** Each chunk the feeder has ready, warped: its raw events were added by the before-warp hook just now. */
+    private static void addWarped(ChunkStabilizer feeder, ReportRecording r, int[] mark) {
+        for (RecordingChunk done = feeder.next(); done != null; done = feeder.next()) {
+            r.addWarped(done.events, mark[0], mark[1]);
+            mark[0] = mark[1] = r.events;
+        }
     }
 
     private static long first(RecordingChunk c) {

@@ -26,13 +26,19 @@ class ChunkStabilizerTest {
         try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
             while (true) {
                 boolean more = r.read(chunk);
-                RecordingChunk out = more ? feeder.process(chunk) : feeder.flush();
-                for (int i = 0; i < out.events.size; i++) {
-                    assertTrue(out.events.timestampUs[i] >= last, "events leave in time order");
-                    last = out.events.timestampUs[i];
+                if (more) {
+                    feeder.process(chunk);
+                } else {
+                    feeder.flush();
                 }
-                written[0] += out.events.size;
-                written[1] += out.imu.size;
+                for (RecordingChunk out = feeder.next(); out != null; out = feeder.next()) {
+                    for (int i = 0; i < out.events.size; i++) {
+                        assertTrue(out.events.timestampUs[i] >= last, "events leave in time order");
+                        last = out.events.timestampUs[i];
+                    }
+                    written[0] += out.events.size;
+                    written[1] += out.imu.size;
+                }
                 if (!more) {
                     break;
                 }
@@ -69,6 +75,9 @@ class ChunkStabilizerTest {
         try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
             while (r.read(chunk)) {
                 feeder.process(chunk);
+                while (feeder.next() != null) {
+                    // written
+                }
                 assertTrue(feeder.heldEvents() <= 100, "held " + feeder.heldEvents());
             }
         }
