@@ -24,8 +24,8 @@ import org.apache.commons.compress.compressors.lz4.BlockLZ4CompressorInputStream
  *   <li>commons-compress's {@link BlockLZ4CompressorInputStream} primed with the previous 64 KiB for
  *       linked blocks that do refer back (slower, about 70-150 MB/s).</li>
  * </ul>
- * Header, block and content checksums are verified when the frame has them (DV's frames have none;
- * this project's writer adds a content checksum).
+ * Header, block and content checksums are verified when the frame has them (DV's frames and this
+ * project's have only the header checksum; files written by earlier versions have a content checksum).
  */
 final class Aedat4Lz4FrameDecoder {
     private static final int MAGIC = 0x184D2204;

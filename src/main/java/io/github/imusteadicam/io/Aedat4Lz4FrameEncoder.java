@@ -6,7 +6,11 @@ import net.jpountz.xxhash.XXHashFactory;
 
 /**
  * Writes one LZ4 frame (LZ4 frame format) per payload: independent 64 KiB blocks compressed by lz4-java's
- * block compressor straight into the output buffer, content size and content checksum in the frame.
+ * block compressor straight into the output buffer, content size in the frame.
+ *
+ * <p>No content checksum, as in DV's own frames: xxHash32 over every payload cost a quarter of the LZ4
+ * compression time (and as much again when reading); damage is still caught by the LZ4 block format
+ * and the bounds-checked flatbuffer reader, though not every flipped bit is.
  *
  * <p>Why not {@code net.jpountz.lz4.LZ4FrameOutputStream}: per packet it allocates its block buffers and
  * copies the input once more; measured on event packets of 256 KiB it compresses at 25 M events/s against
@@ -17,8 +21,8 @@ import net.jpountz.xxhash.XXHashFactory;
 final class Aedat4Lz4FrameEncoder {
     private static final int MAGIC = 0x184D2204;
     private static final int BLOCK_BYTES = 64 * 1024;
-    /** Version 01, independent blocks, content size, content checksum. */
-    private static final int FLG = 0x40 | 0x20 | 0x08 | 0x04;
+    /** Version 01, independent blocks, content size, no checksum. */
+    private static final int FLG = 0x40 | 0x20 | 0x08;
     /** Maximum block size 64 KiB. */
     private static final int BD = 4 << 4;
 
@@ -57,7 +61,6 @@ final class Aedat4Lz4FrameEncoder {
             }
         }
         p = putInt(b, p, 0);
-        p = putInt(b, p, xxhash.hash(src, off, len, 0));
         out.size = p;
     }
 

@@ -108,10 +108,14 @@ class Aedat4BadInputTest {
         assertNames(e, f, FIRST_EVENT_PACKET, "stream 0 (EVTS)");
     }
 
-    /** This project's files carry LZ4 and ZSTD content checksums: a single flipped bit is found. */
+    /**
+     * This project's ZSTD payloads carry a content checksum: a single flipped bit is found. (Its LZ4
+     * frames, like DV's, have none, for speed: a flipped bit there is found only when it breaks the block
+     * or flatbuffer format, as in {@link #flippedBytesInADvLz4Payload}.)
+     */
     @Test
     void singleFlippedBitInOurCompressedPayloads() throws Exception {
-        for (Aedat4Compression c : new Aedat4Compression[] {Aedat4Compression.LZ4, Aedat4Compression.ZSTD}) {
+        for (Aedat4Compression c : new Aedat4Compression[] {Aedat4Compression.ZSTD}) {
             Path ok = tmp.resolve("ok-" + c + ".aedat4");
             Aedat4RoundTripTest.copy(Aedat4SharedData.file(Aedat4SharedData.DV_FIXTURE), ok,
                     new Aedat4Writer.Options().compression(c).eventsPerPacket(1000));
