@@ -253,15 +253,16 @@ public final class Stabilizer {
 
     private static void compact(EventBatch b, int n) {
         int k = 0;
+        // branch-free (always copy, advance only past kept events): a quarter of the events of a pan
+        // leave the array in no predictable order, and the mispredicted branch took twice as long
         for (int i = 0; i < n; i++) {
-            if (b.flags[i] == 0) {
-                b.timestampUs[k] = b.timestampUs[i];
-                b.xPx[k] = b.xPx[i];
-                b.yPx[k] = b.yPx[i];
-                b.polarity[k] = b.polarity[i];
-                b.flags[k] = 0;
-                k++;
-            }
+            int keep = b.flags[i] == 0 ? 1 : 0;
+            b.timestampUs[k] = b.timestampUs[i];
+            b.xPx[k] = b.xPx[i];
+            b.yPx[k] = b.yPx[i];
+            b.polarity[k] = b.polarity[i];
+            b.flags[k] = 0;
+            k += keep;
         }
         b.size = k;
     }
