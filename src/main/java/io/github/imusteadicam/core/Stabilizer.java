@@ -11,6 +11,7 @@ import io.github.imusteadicam.core.kinematics.SaccadeReset;
 import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.EventWarper;
+import io.github.imusteadicam.core.warp.Homography;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.Rounding;
 import io.github.imusteadicam.core.warp.TransformSegment;
@@ -59,6 +60,7 @@ public final class Stabilizer {
     private final double[] hNow = new double[9];
     private final double[] scratch = new double[9];
     private final double[] cameraRate = new double[3];
+    private final double[] currentH = new double[9];
 
     private GyroCalibrator calibrator;
     private GyroCalibration lastCalibration;
@@ -443,7 +445,13 @@ public final class Stabilizer {
 
     /** Maps a sensor point with the transform of the newest IMU sample (for drawing the transform). */
     public void mapWithCurrentTransform(double xPx, double yPx, double[] out) {
-        track.mapWithNewest(xPx, yPx, out);
+        track.newestTransform(currentH);
+        Homography.map(currentH, xPx, yPx, out);
+    }
+
+    /** Copies the transform of the newest IMU sample (row-major 3x3, see {@link Homography}; identity before any) into h. */
+    public void currentTransform(double[] h) {
+        track.newestTransform(h);
     }
 
     public CameraGeometry camera() {

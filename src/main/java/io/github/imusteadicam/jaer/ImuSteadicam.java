@@ -2,6 +2,7 @@ package io.github.imusteadicam.jaer;
 
 import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.Stabilizer;
+import io.github.imusteadicam.core.warp.Homography;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.imu.GyroCalibration;
@@ -69,7 +70,12 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** The state's sentence, made once per change of state (formatting it per packet cost ns per event). */
     private volatile String stateText = "waiting for events";
     private volatile boolean stabilizing;
-    private volatile OverlaySnapshot snapshot = OverlaySnapshot.EMPTY;
+    /** What the annotation needs, copied per packet; the annotation (GL thread) draws from it. */
+    private volatile OverlayInputs overlayInputs;
+
+    private record OverlayInputs(double[] h, int widthPx, int heightPx, String firstLine, String calibrationLine,
+                                 boolean stabilizing) {
+    }
     private final TransformOverlay overlay = new TransformOverlay();
 
     public ImuSteadicam(AEChip chip) {
@@ -198,7 +204,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (!isAnnotationEnabled()) {
             return;
         }
-        overlay.draw(drawable, snapshot, chip.getSizeX(), chip.getSizeY());
+        overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY());
     }
 
     @Override
@@ -286,7 +292,14 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         }
         stabilizing = state.equals("stabilizing");
         String text = stateText;
-        snapshot = makeSnapshot(stab, state, text);
+        // Only a copy of the transform here: the overlay's geometry is made when it is drawn.
+        double[] h = new double[9];
+        stab.currentTransform(h);
+        String cal = stab.isCalibrating()
+                ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)", 100 * stab.calibrationProgress())
+                : calibrationText;
+        overlayInputs = new OverlayInputs(h, engineSizeX, engineSizeY,
+                stabilizing ? "IMU Steadicam: stabilizing" : "IMU Steadicam: " + text, cal, stabilizing);
     }
 
     private void storeBias(double[] b) {
@@ -298,41 +311,37 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         putFloat("gyroBiasZDegPerS", storedBiasDegPerS[2]);
     }
 
-    private OverlaySnapshot makeSnapshot(Stabilizer stab, String state, String text) {
-        int w = engineSizeX;
-        int h = engineSizeY;
+    /** The snapshot the annotation draws, made from the last packet's overlay inputs. */
+    OverlaySnapshot snapshot() {
+        OverlayInputs in = overlayInputs;
+        if (in == null) {
+            return OverlaySnapshot.EMPTY;
+        }
+        int w = in.widthPx();
+        int h = in.heightPx();
         double[] p = new double[2];
         float[] cx = new float[4];
         float[] cy = new float[4];
         double[][] corners = {{-0.5, -0.5}, {w - 0.5, -0.5}, {w - 0.5, h - 0.5}, {-0.5, h - 0.5}};
         for (int i = 0; i < 4; i++) {
-            stab.mapWithCurrentTransform(corners[i][0], corners[i][1], p);
+            Homography.map(in.h(), corners[i][0], corners[i][1], p);
             cx[i] = (float) (p[0] + 0.5); // core pixel centres are integers; jAER pixel x covers [x, x+1]
             cy[i] = (float) (h - 0.5 - p[1]); // y down -> jAER y up
         }
         double u0 = (w - 1) / 2.0;
         double v0 = (h - 1) / 2.0;
-        stab.mapWithCurrentTransform(u0, v0, p);
+        Homography.map(in.h(), u0, v0, p);
         float mx = (float) (p[0] + 0.5);
         float my = (float) (h - 0.5 - p[1]);
-        stab.mapWithCurrentTransform(u0 + w / 2.0, v0, p);
+        Homography.map(in.h(), u0 + w / 2.0, v0, p);
         float ax = (float) (p[0] + 0.5);
         float ay = (float) (h - 0.5 - p[1]);
-        String cal = stab.isCalibrating()
-                ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)", 100 * stab.calibrationProgress())
-                : calibrationText;
-        String first = state.equals("stabilizing") ? "IMU Steadicam: stabilizing" : "IMU Steadicam: " + text;
-        return new OverlaySnapshot(cx, cy, mx, my, ax, ay, new String[] {first, cal}, state.equals("stabilizing"));
+        return new OverlaySnapshot(cx, cy, mx, my, ax, ay, new String[] {in.firstLine(), in.calibrationLine()}, in.stabilizing());
     }
 
     /** The packet engine (filtering thread; for tests). */
     PacketStabilizer engine() {
         return engine;
-    }
-
-    /** The snapshot the annotation draws. */
-    OverlaySnapshot snapshot() {
-        return snapshot;
     }
 
     /** What the filter is doing, in one sentence: stabilizing with counts, waiting for IMU, or passing through and why. */

@@ -215,16 +215,17 @@ public final class TransformTrack {
         return age < count;
     }
 
-    /** Applies the newest knot's homography to (xPx, yPx); writes the result into out[0..1]. */
-    public void mapWithNewest(double xPx, double yPx, double[] out) {
+    /** Copies the newest knot's homography (identity when empty) into h[0..9). */
+    public void newestTransform(double[] h) {
         if (count == 0) {
-            out[0] = xPx;
-            out[1] = yPx;
+            java.util.Arrays.fill(h, 0, 9, 0.0);
+            h[0] = 1;
+            h[4] = 1;
+            h[8] = 1;
             return;
         }
-        int p = newest * S;
-        double w = knotH[p + 6] * xPx + knotH[p + 7] * yPx + knotH[p + 8];
-        out[0] = (knotH[p] * xPx + knotH[p + 1] * yPx + knotH[p + 2]) / w;
-        out[1] = (knotH[p + 3] * xPx + knotH[p + 4] * yPx + knotH[p + 5]) / w;
+        for (int k = 0; k < S; k++) {
+            h[k] = knotH[newest * S + k];
+        }
     }
 }
