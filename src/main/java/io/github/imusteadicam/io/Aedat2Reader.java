@@ -4,6 +4,8 @@ import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
@@ -35,6 +37,9 @@ import java.util.regex.Pattern;
  * before them was delivered: the read that meets one returns what it has, the next read throws.
  */
 public final class Aedat2Reader implements RecordingReader {
+    /** Big-endian int view of a byte[]: one intrinsic load, where ByteBuffer.getInt costs checks per call on JDK 17. */
+    private static final VarHandle INT_BE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.BIG_ENDIAN);
+
     public static final String FORMAT = "AEDAT-2.0";
     public static final String MAGIC = "#!AER-DAT2.0";
 
@@ -253,6 +258,7 @@ public final class Aedat2Reader implements RecordingReader {
     /** Decodes up to {@code maxRecords} buffered DAVIS records; returns how many were consumed. */
     private int decodeDavis(RecordingChunk chunk, int maxRecords) {
         ByteBuffer b = in.buf;
+        final byte[] raw = b.array(); // heap buffer, offset 0 (ChannelInput): plain array reads are cheaper
         int p = b.position();
         final int start = p;
         final int end = p + Math.min(b.remaining() >>> 3, maxRecords) * 8;
@@ -268,8 +274,8 @@ public final class Aedat2Reader implements RecordingReader {
         long last = lastRawTs;
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
-            final int a = b.getInt(p);
-            final long u = b.getInt(p + 4) & 0xFFFFFFFFL;
+            final int a = (int) INT_BE.get(raw, p);
+            final long u = (int) INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF_WRAP_US) {
                     offset += WRAP_US;
@@ -315,6 +321,7 @@ public final class Aedat2Reader implements RecordingReader {
     /** DVS128 layout: x bits 1..7, y bits 8..14, bit 0 = 1 means OFF (jAER's DVS128 extractor flips it). */
     private int decodeDvs128(RecordingChunk chunk, int maxRecords) {
         ByteBuffer b = in.buf;
+        final byte[] raw = b.array(); // heap buffer, offset 0 (ChannelInput): plain array reads are cheaper
         int p = b.position();
         final int start = p;
         final int end = p + Math.min(b.remaining() >>> 3, maxRecords) * 8;
@@ -330,8 +337,8 @@ public final class Aedat2Reader implements RecordingReader {
         long last = lastRawTs;
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
-            final int a = b.getInt(p);
-            final long u = b.getInt(p + 4) & 0xFFFFFFFFL;
+            final int a = (int) INT_BE.get(raw, p);
+            final long u = (int) INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF_WRAP_US) {
                     offset += WRAP_US;
