@@ -2,6 +2,7 @@ package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.Aedat2Reader;
 import io.github.imusteadicam.io.RecordingChunk;
@@ -110,7 +111,9 @@ public final class FileStabilization {
     private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
             throws IOException, StabilizationRefusedException {
-        Stabilizer st = new Stabilizer(config);
+        // Every writer leaves events off the array out (a file cannot hold them), so the core only flags
+        // them: compacting each chunk first would cost about 2 ns per event for nothing.
+        Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
@@ -185,6 +188,7 @@ public final class FileStabilization {
     private static io.github.imusteadicam.core.StabilizerStats copy(Stabilizer st) {
         io.github.imusteadicam.core.StabilizerStats c = new io.github.imusteadicam.core.StabilizerStats();
         c.add(st.stats());
+        c.eventsOut = c.eventsIn - c.offArray; // flagged events are not written
         return c;
     }
 }

@@ -4,8 +4,6 @@ import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
@@ -37,9 +35,6 @@ import java.util.regex.Pattern;
  * before them was delivered: the read that meets one returns what it has, the next read throws.
  */
 public final class Aedat2Reader implements RecordingReader {
-    /** Big-endian int view of a byte[]: one intrinsic load, where ByteBuffer.getInt costs checks per call on JDK 17. */
-    private static final VarHandle INT_BE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.BIG_ENDIAN);
-
     public static final String FORMAT = "AEDAT-2.0";
     public static final String MAGIC = "#!AER-DAT2.0";
 
@@ -274,8 +269,8 @@ public final class Aedat2Reader implements RecordingReader {
         long last = lastRawTs;
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
-            final int a = (int) INT_BE.get(raw, p);
-            final long u = (int) INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
+            final int a = (int) ByteViews.INT_BE.get(raw, p);
+            final long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF_WRAP_US) {
                     offset += WRAP_US;
@@ -337,8 +332,8 @@ public final class Aedat2Reader implements RecordingReader {
         long last = lastRawTs;
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
-            final int a = (int) INT_BE.get(raw, p);
-            final long u = (int) INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
+            final int a = (int) ByteViews.INT_BE.get(raw, p);
+            final long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF_WRAP_US) {
                     offset += WRAP_US;

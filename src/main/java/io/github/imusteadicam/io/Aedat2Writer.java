@@ -157,6 +157,7 @@ public final class Aedat2Writer implements RecordingWriter {
         final int xm = xMax;
         final int ym = yMax;
         final ByteBuffer b = buf;
+        final byte[] raw = b.array(); // heap buffer, offset 0
         while (i < n) {
             int room = (b.capacity() - b.position()) >>> 3;
             if (room == 0) {
@@ -174,13 +175,13 @@ public final class Aedat2Writer implements RecordingWriter {
                     }
                     final int x = ex[i];
                     final int y = ey[i];
-                    if (x < 0 || y < 0 || x > xm || y > ym) {
-                        skipped++;
-                        continue;
-                    }
-                    b.putInt(p, ((ym - y) << 8) | ((xm - x) << 1) | (~ep[i] & 1));
-                    b.putInt(p + 4, (int) t);
-                    p += 8;
+                    // Written in any case, kept only on the array: branch-free, since off-array events
+                    // come mixed with the others (a quarter of them on a panning camera).
+                    final int off = (x | y | (xm - x) | (ym - y)) >>> 31;
+                    ByteViews.INT_BE.set(raw, p, ((ym - y) << 8) | ((xm - x) << 1) | (~ep[i] & 1));
+                    ByteViews.INT_BE.set(raw, p + 4, (int) t);
+                    p += (off ^ 1) << 3;
+                    skipped += off;
                 }
             } else {
                 for (; i < stop; i++) {
@@ -190,13 +191,13 @@ public final class Aedat2Writer implements RecordingWriter {
                     }
                     final int x = ex[i];
                     final int y = ey[i];
-                    if (x < 0 || y < 0 || x > xm || y > ym) {
-                        skipped++;
-                        continue;
-                    }
-                    b.putInt(p, ((ym - y) << 22) | ((xm - x) << 12) | ((ep[i] & 1) << 11));
-                    b.putInt(p + 4, (int) t);
-                    p += 8;
+                    // Written in any case, kept only on the array: branch-free, since off-array events
+                    // come mixed with the others (a quarter of them on a panning camera).
+                    final int off = (x | y | (xm - x) | (ym - y)) >>> 31;
+                    ByteViews.INT_BE.set(raw, p, ((ym - y) << 22) | ((xm - x) << 12) | ((ep[i] & 1) << 11));
+                    ByteViews.INT_BE.set(raw, p + 4, (int) t);
+                    p += (off ^ 1) << 3;
+                    skipped += off;
                 }
             }
             b.position(p);

@@ -30,33 +30,53 @@ final class Aedat4PacketEncoder {
      * 28 uint32 count           32 Event structs {int64 t, int16 x, int16 y, uint8 polarity, 3 pad}
      * </pre>
      */
-    void events(EventBatch b, int from, int to, Aedat4ByteSink raw) {
+    int events(EventBatch b, int from, int to, int xMaxPx, int yMaxPx, Aedat4ByteSink raw) {
         int n = to - from;
-        int total = EVENT_DATA_START + EVENT_BYTES * n;
         raw.reset();
-        raw.ensureCapacity(total);
-        ByteBuffer bb = ByteBuffer.wrap(raw.buf).order(ByteOrder.LITTLE_ENDIAN);
-        bb.putInt(0, total - 4);
+        raw.ensureCapacity(EVENT_DATA_START + EVENT_BYTES * n);
+        long[] t = b.timestampUs;
+        int[] x = b.xPx;
+        int[] y = b.yPx;
+        byte[] pol = b.polarity;
+        final byte[] a = raw.buf;
+        int p = EVENT_DATA_START;
+        int written = 0;
+        long first = 0;
+        long last = 0;
+        for (int i = from; i < to; i++) {
+            int xi = x[i];
+            int yi = y[i];
+            long ti = t[i];
+            // Written in any case, kept only on the array (a file cannot hold the others): branch-free,
+            // since off-array events come mixed with the others.
+            int on = ((xi | yi | (xMaxPx - xi) | (yMaxPx - yi)) >>> 31) ^ 1;
+            ByteViews.LONG_LE.set(a, p, ti);
+            ByteViews.SHORT_LE.set(a, p + 8, (short) xi);
+            ByteViews.SHORT_LE.set(a, p + 10, (short) yi);
+            // polarity byte followed by the 3 padding bytes, zeroed
+            ByteViews.INT_LE.set(a, p + 12, pol[i] != 0 ? 1 : 0);
+            first = written == 0 ? ti : first;
+            last = on != 0 ? ti : last;
+            p += on * EVENT_BYTES;
+            written += on;
+        }
+        firstUs = first;
+        lastUs = last;
+        ByteBuffer bb = ByteBuffer.wrap(a).order(ByteOrder.LITTLE_ENDIAN);
+        bb.putInt(0, p - 4);
         bb.putInt(4, 16);
         bb.put(8, (byte) 'E').put(9, (byte) 'V').put(10, (byte) 'T').put(11, (byte) 'S');
         bb.putShort(12, (short) 6).putShort(14, (short) 8).putShort(16, (short) 4).putShort(18, (short) 0);
         bb.putInt(20, 8);
         bb.putInt(24, 4);
-        bb.putInt(28, n);
-        long[] t = b.timestampUs;
-        int[] x = b.xPx;
-        int[] y = b.yPx;
-        byte[] pol = b.polarity;
-        int p = EVENT_DATA_START;
-        for (int i = from; i < to; i++, p += EVENT_BYTES) {
-            bb.putLong(p, t[i]);
-            bb.putShort(p + 8, (short) x[i]);
-            bb.putShort(p + 10, (short) y[i]);
-            // polarity byte followed by the 3 padding bytes, zeroed
-            bb.putInt(p + 12, pol[i] != 0 ? 1 : 0);
-        }
-        raw.size = total;
+        bb.putInt(28, written);
+        raw.size = p;
+        return written;
     }
+
+    /** Timestamps of the first and last event written by the last {@link #events} call, us. */
+    long firstUs;
+    long lastUs;
 
     /**
      * IMUPacket {elements: [IMU]}, vectors converted from the batch's source axes to DV's by {@code axes};

@@ -342,8 +342,9 @@ public final class Aedat4Reader implements RecordingReader {
         long last = lastEventUs;
         int p = v + 4;
         int bad = -1;
+        final byte[] a = bb.array(); // wraps raw.buf at offset 0
         for (int i = 0; i < n; i++, p += Aedat4PacketEncoder.EVENT_BYTES) {
-            long ti = bb.getLong(p);
+            long ti = (long) ByteViews.LONG_LE.get(a, p);
             if (ti < last) {
                 bad = i;
                 break;
@@ -351,9 +352,9 @@ public final class Aedat4Reader implements RecordingReader {
             last = ti;
             int k = base + i;
             t[k] = ti;
-            x[k] = bb.getShort(p + 8);
-            y[k] = bb.getShort(p + 10);
-            pol[k] = bb.get(p + 12) != 0 ? (byte) 1 : 0;
+            x[k] = (short) ByteViews.SHORT_LE.get(a, p + 8);
+            y[k] = (short) ByteViews.SHORT_LE.get(a, p + 10);
+            pol[k] = a[p + 12] != 0 ? (byte) 1 : 0;
             flags[k] = 0;
         }
         if (bad >= 0) {

@@ -83,6 +83,10 @@ public final class Aedat4Writer implements RecordingWriter {
     private byte[] triggerType = new byte[64];
     private int triggers;
     private long skipped;
+    /** Largest pixel coordinates that the file's array holds (unbounded when the size is unknown). */
+    private final int xMaxPx;
+    private final int yMaxPx;
+    private long skippedEvents;
     private boolean closed;
 
     private Aedat4Writer(Path file, FileChannel channel, RecordingInfo info, Options options) throws IOException {
@@ -90,6 +94,8 @@ public final class Aedat4Writer implements RecordingWriter {
         this.channel = channel;
         this.options = options;
         this.axes = ImuAxisConversion.between(info.gyroAxes(), AxisMapping.DV_AEDAT4);
+        this.xMaxPx = info.widthPx() > 0 ? info.widthPx() - 1 : Integer.MAX_VALUE;
+        this.yMaxPx = info.heightPx() > 0 ? info.heightPx() - 1 : Integer.MAX_VALUE;
         Aedat4Compression c = options.compression;
         List<Aedat4Stream> streams = adoptStreams(info, c);
         String source = info.sensor() == null || info.sensor().isBlank() ? "unknown" : info.sensor();
@@ -238,16 +244,20 @@ public final class Aedat4Writer implements RecordingWriter {
                 throw new IOException("event " + i + " of the chunk has t=" + t + " us, before t=" + last
                         + " us; AEDAT 4.0 events must be in time order (" + file + ")");
             }
-            if (x != (short) x || y != (short) y) {
+            if ((x != (short) x || y != (short) y) && (xMaxPx == Integer.MAX_VALUE || yMaxPx == Integer.MAX_VALUE)) {
+                // (with a known array, events off it are left out below instead)
                 throw new IOException("event " + i + " at (" + x + ", " + y + ") does not fit AEDAT 4.0's int16 coordinates (" + file + ")");
             }
             last = t;
         }
         for (int from = 0; from < n; from += options.eventsPerPacket) {
             int to = Math.min(n, from + options.eventsPerPacket);
-            encoder.events(e, from, to, raw);
-            codec.compress(raw.buf, 0, raw.size, packed);
-            appendPacket(eventStreamId, to - from, e.timestampUs[from], e.timestampUs[to - 1]);
+            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, raw);
+            skippedEvents += (to - from) - written;
+            if (written > 0) {
+                codec.compress(raw.buf, 0, raw.size, packed);
+                appendPacket(eventStreamId, written, encoder.firstUs, encoder.lastUs);
+            }
         }
         lastEventUs = last;
     }
@@ -326,6 +336,11 @@ public final class Aedat4Writer implements RecordingWriter {
     @Override
     public long skippedPassThrough() {
         return skipped;
+    }
+
+    /** Events left out because they lie off the pixel array (a file cannot hold them). */
+    public long skippedEvents() {
+        return skippedEvents;
     }
 
     /** Writes the file data table, patches its position into the IOHeader and closes the file. */

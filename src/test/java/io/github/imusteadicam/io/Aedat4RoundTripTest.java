@@ -123,6 +123,34 @@ class Aedat4RoundTripTest {
     }
 
     @Test
+    void eventsOffTheArrayAreLeftOutAndCountedLikeTheOtherWriters() throws Exception {
+        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 8, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingChunk c = new RecordingChunk(8, 0);
+        c.events.add(100, 0, 0, true);
+        c.events.add(101, 10, 3, true);  // x = width: off
+        c.events.add(102, 9, 7, false);  // the last pixel: kept
+        c.events.add(103, -1, 3, true);  // off
+        c.events.add(104, 4, 8, true);   // y = height: off
+        c.events.add(105, 5, 5, true);
+        Path out = tmp.resolve("off.aedat4");
+        long skipped;
+        try (Aedat4Writer w = Aedat4Writer.create(out, info, new Aedat4Writer.Options().eventsPerPacket(4))) {
+            w.write(c);
+            w.close();
+            skipped = w.skippedEvents();
+        }
+        assertEquals(3, skipped);
+        Aedat4Content back = Aedat4Content.read(out);
+        assertEquals(3, back.events.size);
+        assertEquals(100, back.events.timestampUs[0]);
+        assertEquals(102, back.events.timestampUs[1]);
+        assertEquals(9, back.events.xPx[1]);
+        assertEquals(7, back.events.yPx[1]);
+        assertEquals(105, back.events.timestampUs[2]);
+        assertFileTableCoversEveryPacket(out, Aedat4Compression.LZ4);
+    }
+
+    @Test
     void writerRejectsEventsOutOfTimeOrder() throws Exception {
         RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
         RecordingChunk c = new RecordingChunk(4, 0);
