@@ -25,12 +25,20 @@ public final class HighPassRelaxation {
         if (dtUs <= 0) {
             return;
         }
-        double dPanTilt = decayFactor(dtUs, tauPanTiltUs);
-        double dRoll = decayFactor(dtUs, tauRollUs);
-        r[0] *= dPanTilt;
-        r[1] *= dPanTilt;
-        r[2] *= dRoll;
+        if (dtUs != cachedDtUs) {
+            // IMU samples come at a fixed rate: the same step gives the same factors, so exp runs once.
+            cachedDtUs = dtUs;
+            cachedPanTilt = decayFactor(dtUs, tauPanTiltUs);
+            cachedRoll = decayFactor(dtUs, tauRollUs);
+        }
+        r[0] *= cachedPanTilt;
+        r[1] *= cachedPanTilt;
+        r[2] *= cachedRoll;
     }
+
+    private double cachedDtUs = Double.NaN;
+    private double cachedPanTilt;
+    private double cachedRoll;
 
     private static double decayFactor(double dtUs, double tauUs) {
         return Double.isInfinite(tauUs) ? 1.0 : Math.exp(-dtUs / tauUs);
