@@ -285,7 +285,7 @@ public final class Stabilizer {
      * handled (time-ordered batches just make longer runs).
      */
     private int walk(EventBatch in, int mode, int[] outX, int[] outY, byte[] flags, float[] subX, float[] subY) {
-        forgetEventPiece(); // walk reuses segment and piece
+        eventSegmentValid = false; // walk reuses segment and piece (selectPiece's copy in eventWarp stays valid)
         final long[] ts = in.timestampUs;
         final int n = in.size;
         final boolean latest = config.timing() == EventTiming.LATEST_SAMPLE;
