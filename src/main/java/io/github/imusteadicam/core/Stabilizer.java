@@ -42,7 +42,12 @@ public final class Stabilizer {
     private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final StabilizerStats stats = new StabilizerStats();
 
-    /** {@link #selectPiece}'s piece: its constant warp and its events not counted yet. */
+    /**
+     * {@link #selectPiece}'s own segment and piece (the batch walk has its own, so that neither
+     * disturbs the other), the piece's constant warp and its events not counted yet.
+     */
+    private final TransformSegment eventSegment = new TransformSegment();
+    private final TransformSegment eventPiece = new TransformSegment();
     private final ConstantWarp eventWarp = new ConstantWarp();
     private boolean eventSegmentValid;
     private TransformSegment.Kind eventPieceKind = TransformSegment.Kind.IDENTITY;
@@ -285,7 +290,6 @@ public final class Stabilizer {
      * handled (time-ordered batches just make longer runs).
      */
     private int walk(EventBatch in, int mode, int[] outX, int[] outY, byte[] flags, float[] subX, float[] subY) {
-        eventSegmentValid = false; // walk reuses segment and piece (selectPiece's copy in eventWarp stays valid)
         final long[] ts = in.timestampUs;
         final int n = in.size;
         final boolean latest = config.timing() == EventTiming.LATEST_SAMPLE;
@@ -330,8 +334,7 @@ public final class Stabilizer {
                 count(segment.kind, j - i);
                 if (truncate) {
                     EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run, outX, outY);
-                } else if (affine && EventWarper.fitsFixedPoint(run.c)) {
-                    // (an affine piece out of fixed-point range, far off the array, takes the general loop)
+                } else if (affine) {
                     EventWarper.warpAffine(in.xPx, in.yPx, i, j, run, outX, outY);
                 } else {
                     EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY, projectiveU, projectiveV);
@@ -379,23 +382,22 @@ public final class Stabilizer {
 
     private void selectEventPiece(long t) {
         countEventPiece();
-        boolean stepped = false;
         if (config.timing() == EventTiming.LATEST_SAMPLE) {
-            track.locateNewest(segment);
-            segment.narrowTo(t, config.maxTimingErrorPx(), piece);
-        } else if (eventSegmentValid && segment.contains(t)) {
+            track.locateNewest(eventSegment);
+            eventSegment.narrowTo(t, config.maxTimingErrorPx(), eventPiece);
+        } else if (eventSegmentValid && eventSegment.contains(t)) {
             // In-order events usually continue in the next piece: step to it instead of searching.
-            stepped = t >= piece.endUs && segment.advancePiece(piece) && piece.contains(t);
+            boolean stepped = t >= eventPiece.endUs && eventSegment.advancePiece(eventPiece) && eventPiece.contains(t);
             if (!stepped) {
-                segment.narrowTo(t, config.maxTimingErrorPx(), piece);
+                eventSegment.narrowTo(t, config.maxTimingErrorPx(), eventPiece);
             }
         } else {
-            track.locate(t, segment);
-            segment.narrowTo(t, config.maxTimingErrorPx(), piece);
+            track.locate(t, eventSegment);
+            eventSegment.narrowTo(t, config.maxTimingErrorPx(), eventPiece);
         }
         eventSegmentValid = true;
-        eventPieceKind = segment.kind;
-        eventWarp.set(piece, model == WarpModel.PAPER, config.rounding() == Rounding.TRUNCATE,
+        eventPieceKind = eventSegment.kind;
+        eventWarp.set(eventPiece, model == WarpModel.PAPER, config.rounding() == Rounding.TRUNCATE,
                 camera.widthPx(), camera.heightPx());
     }
 

@@ -9,8 +9,12 @@ public final class ConstantWarp {
     /** Returned by {@link #map} for an event that lands off the array. */
     public static final int OFF_ARRAY = -1;
 
-    /** 16.16 fixed-point affine (PAPER within range), else the float homography; or truncation (comparisons). */
+    /**
+     * 16.16 fixed-point affine (PAPER within range), else the float homography; the rare cases (an
+     * affine piece out of fixed-point range, truncation for comparisons) take a slower method.
+     */
     private boolean fixedPoint;
+    private boolean rare;
     private boolean truncated;
     private int k0, k1, k2, k3, k4, k5;
     private float c0, c1, c2, c3, c4, c5, c6, c7, c8;
@@ -37,6 +41,7 @@ public final class ConstantWarp {
         c8 = c[8];
         truncated = truncate;
         fixedPoint = affine && EventWarper.fitsFixedPoint(c);
+        rare = truncate || (affine && !fixedPoint);
         if (fixedPoint) {
             k0 = EventWarper.fixed(c[0]);
             k1 = EventWarper.fixed(c[1]);
@@ -69,8 +74,8 @@ public final class ConstantWarp {
      */
     public int map(int xPx, int yPx) {
         // Kept small so that the JIT inlines it into the edge's per-event loop.
-        if (truncated) {
-            return mapTruncated(xPx, yPx);
+        if (rare) {
+            return mapRare(xPx, yPx);
         }
         final int u;
         final int v;
@@ -87,11 +92,16 @@ public final class ConstantWarp {
         return pack(u, v);
     }
 
-    private int mapTruncated(int xPx, int yPx) {
+    /** As {@link EventWarper#warpTruncated}, or the float loop of {@link EventWarper#warpAffine}. */
+    private int mapRare(int xPx, int yPx) {
         float x = xPx;
         float y = yPx;
-        float w = c6 * x + c7 * y + c8;
-        return pack((int) ((c0 * x + c1 * y + c2) / w), (int) ((c3 * x + c4 * y + c5) / w));
+        if (truncated) {
+            float w = c6 * x + c7 * y + c8;
+            return pack((int) ((c0 * x + c1 * y + c2) / w), (int) ((c3 * x + c4 * y + c5) / w));
+        }
+        return pack((int) (c0 * x + c1 * y + (c2 + EventWarper.ROUND_BIAS)) - EventWarper.INT_BIAS,
+                (int) (c3 * x + c4 * y + (c5 + EventWarper.ROUND_BIAS)) - EventWarper.INT_BIAS);
     }
 
     private int pack(int u, int v) {

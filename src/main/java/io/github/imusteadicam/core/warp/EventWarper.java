@@ -30,6 +30,10 @@ public final class EventWarper {
     public static void warpAffine(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
                                   int[] outXPx, int[] outYPx) {
         final float[] c = s.c;
+        if (!fitsFixedPoint(c)) {
+            warpAffineFloat(xPx, yPx, from, to, c, outXPx, outYPx);
+            return;
+        }
         final int k0 = fixed(c[0]), k1 = fixed(c[1]), k2 = fixed(c[2] + 0.5f), k3 = fixed(c[3]), k4 = fixed(c[4]),
                 k5 = fixed(c[5] + 0.5f);
         for (int i = from; i < to; i++) {
@@ -54,6 +58,16 @@ public final class EventWarper {
     public static boolean fitsFixedPoint(float[] c) {
         return Math.abs(c[0]) < 4 && Math.abs(c[1]) < 4 && Math.abs(c[3]) < 4 && Math.abs(c[4]) < 4
                 && Math.abs(c[2]) < 8192 && Math.abs(c[5]) < 8192;
+    }
+
+    private static void warpAffineFloat(int[] xPx, int[] yPx, int from, int to, float[] c, int[] outXPx, int[] outYPx) {
+        final float c0 = c[0], c1 = c[1], c2 = c[2] + ROUND_BIAS, c3 = c[3], c4 = c[4], c5 = c[5] + ROUND_BIAS;
+        for (int i = from; i < to; i++) {
+            float x = xPx[i];
+            float y = yPx[i];
+            outXPx[i] = (int) (c0 * x + c1 * y + c2) - INT_BIAS;
+            outYPx[i] = (int) (c3 * x + c4 * y + c5) - INT_BIAS;
+        }
     }
 
     /** Events per block of the projective warp's float scratch ({@link #PROJECTIVE_SCRATCH} floats each). */
