@@ -3,6 +3,7 @@ package io.github.imusteadicam.io;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.warp.EventWarper;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -158,6 +159,12 @@ public final class Aedat2Writer implements RecordingWriter {
         final int ym = yMax;
         final ByteBuffer b = buf;
         final byte[] raw = b.array(); // heap buffer, offset 0
+        // The address word: DAVIS y bits 22.., x bits 12.., polarity bit 11 (1 = ON); DVS128 y bits
+        // 8.., x bits 1.., bit 0 = 1 for OFF. Both mirror x and y.
+        final int yShift = dvs128 ? 8 : 22;
+        final int xShift = dvs128 ? 1 : 12;
+        final int polShift = dvs128 ? 0 : 11;
+        final int polXor = dvs128 ? 1 : 0;
         while (i < n) {
             int room = (b.capacity() - b.position()) >>> 3;
             if (room == 0) {
@@ -167,38 +174,20 @@ public final class Aedat2Writer implements RecordingWriter {
             final int stop = Math.min(n, i + room);
             int p = b.position();
             int skipped = 0;
-            if (dvs128) {
-                for (; i < stop; i++) {
-                    final long t = ets[i];
-                    if (t >= tEnd) {
-                        break;
-                    }
-                    final int x = ex[i];
-                    final int y = ey[i];
-                    // Written in any case, kept only on the array: branch-free, since off-array events
-                    // come mixed with the others (a quarter of them on a panning camera).
-                    final int off = (x | y | (xm - x) | (ym - y)) >>> 31;
-                    ByteViews.INT_BE.set(raw, p, ((ym - y) << 8) | ((xm - x) << 1) | (~ep[i] & 1));
-                    ByteViews.INT_BE.set(raw, p + 4, (int) t);
-                    p += (off ^ 1) << 3;
-                    skipped += off;
+            for (; i < stop; i++) {
+                final long t = ets[i];
+                if (t >= tEnd) {
+                    break;
                 }
-            } else {
-                for (; i < stop; i++) {
-                    final long t = ets[i];
-                    if (t >= tEnd) {
-                        break;
-                    }
-                    final int x = ex[i];
-                    final int y = ey[i];
-                    // Written in any case, kept only on the array: branch-free, since off-array events
-                    // come mixed with the others (a quarter of them on a panning camera).
-                    final int off = (x | y | (xm - x) | (ym - y)) >>> 31;
-                    ByteViews.INT_BE.set(raw, p, ((ym - y) << 22) | ((xm - x) << 12) | ((ep[i] & 1) << 11));
-                    ByteViews.INT_BE.set(raw, p + 4, (int) t);
-                    p += (off ^ 1) << 3;
-                    skipped += off;
-                }
+                final int x = ex[i];
+                final int y = ey[i];
+                // Written in any case, kept only on the array: branch-free, since off-array events
+                // come mixed with the others (a quarter of them on a panning camera).
+                final int off = EventWarper.offArray(x, y, xm, ym);
+                ByteViews.INT_BE.set(raw, p, ((ym - y) << yShift) | ((xm - x) << xShift) | (((ep[i] ^ polXor) & 1) << polShift));
+                ByteViews.INT_BE.set(raw, p + 4, (int) t);
+                p += (off ^ 1) << 3;
+                skipped += off;
             }
             b.position(p);
             skippedEvents += skipped;

@@ -3,6 +3,7 @@ package io.github.imusteadicam.io;
 import com.google.flatbuffers.FlatBufferBuilder;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.warp.EventWarper;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.Arrays;
@@ -49,7 +50,7 @@ final class Aedat4PacketEncoder {
             long ti = t[i];
             // Written in any case, kept only on the array (a file cannot hold the others): branch-free,
             // since off-array events come mixed with the others.
-            int on = ((xi | yi | (xMaxPx - xi) | (yMaxPx - yi)) >>> 31) ^ 1;
+            int on = EventWarper.offArray(xi, yi, xMaxPx, yMaxPx) ^ 1;
             ByteViews.LONG_LE.set(a, p, ti);
             ByteViews.SHORT_LE.set(a, p + 8, (short) xi);
             ByteViews.SHORT_LE.set(a, p + 10, (short) yi);

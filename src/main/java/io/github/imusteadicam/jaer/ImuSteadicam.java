@@ -2,11 +2,11 @@ package io.github.imusteadicam.jaer;
 
 import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.Stabilizer;
-import io.github.imusteadicam.core.warp.Homography;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
+import io.github.imusteadicam.core.warp.Homography;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;

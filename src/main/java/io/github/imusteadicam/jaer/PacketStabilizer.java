@@ -288,15 +288,7 @@ final class PacketStabilizer {
                     e.setFilteredOut(true); // coordinates stay on the array for anything that ignores the flag
                     pieceOff++;
                 } else {
-                    short x = (short) ConstantWarp.xOf(p);
-                    short y = (short) (ym1 - ConstantWarp.yOf(p));
-                    if (x != e.x || y != e.y) {
-                        e.x = x;
-                        e.y = y;
-                        if (ex != null) {
-                            e.address = ex.getAddressFromCell(x, y, e.getType());
-                        }
-                    }
+                    moveTo(e, ConstantWarp.xOf(p), ConstantWarp.yOf(p), ym1, ex);
                 }
                 i = nextDvs(el, legacy, i + 1, size);
                 if (i >= size) {
@@ -326,6 +318,22 @@ final class PacketStabilizer {
             offArrayFlagged += off;
         }
         return in;
+    }
+
+    /**
+     * Puts event e at the stabilized core pixel (xPx, yPx; y down) in jAER's coordinates (y up) and,
+     * when it moved, recomputes its raw address with the chip's extractor.
+     */
+    private static void moveTo(BasicEvent e, int xPx, int yPx, int sizeYm1, EventExtractor2D ex) {
+        short x = (short) xPx;
+        short y = (short) (sizeYm1 - yPx);
+        if (x != e.x || y != e.y) {
+            e.x = x;
+            e.y = y;
+            if (ex != null) {
+                e.address = ex.getAddressFromCell(x, y, e.getType());
+            }
+        }
     }
 
     /** Index of the first event in [from, size) to warp: not filtered out, and a DVS event on the legacy path. */
@@ -498,15 +506,7 @@ final class PacketStabilizer {
         if (!warped) {
             return;
         }
-        short x = (short) batch.xPx[k];
-        short y = (short) (sizeYm1 - batch.yPx[k]);
-        if (x != d.x || y != d.y) {
-            d.x = x;
-            d.y = y;
-            if (extractor != null) {
-                d.address = extractor.getAddressFromCell(x, y, d.getType());
-            }
-        }
+        moveTo(d, batch.xPx[k], batch.yPx[k], sizeYm1, extractor);
     }
 
     String summary() {

@@ -105,7 +105,7 @@ public final class ConstantWarp {
     }
 
     private int pack(int u, int v) {
-        return (u | v | (wMax - u) | (hMax - v)) < 0 ? OFF_ARRAY : (u << 16) | v;
+        return EventWarper.offArray(u, v, wMax, hMax) != 0 ? OFF_ARRAY : (u << 16) | v;
     }
 
     /** The x pixel of a packed result of {@link #map}. */

@@ -99,6 +99,11 @@ public final class EventWarper {
         }
     }
 
+    /** 1 when pixel (uPx, vPx) lies off the array [0, wMaxPx] x [0, hMaxPx], else 0; branch-free. */
+    public static int offArray(int uPx, int vPx, int wMaxPx, int hMaxPx) {
+        return (uPx | vPx | (wMaxPx - uPx) | (hMaxPx - vPx)) >>> 31;
+    }
+
     /** Events per block of the bounds pass: blocks with no event off the array only get their flags cleared. */
     private static final int FLAG_BLOCK = 256;
 
@@ -106,7 +111,8 @@ public final class EventWarper {
      * Sets the flags of [from, to) from the output coordinates and returns how many left the array.
      * Block by block: the count is a plain int reduction and the flag store a plain byte store, two
      * loops that each vectorize (one loop doing both does not); off-array events come in bursts (the
-     * array's edges during a large swing), so most blocks need only the cheap count and a clear.
+     * array's edges during a large swing), so most blocks need only the cheap count and a clear. The
+     * test is {@link #offArray} written out: calling it here measured 0.3 ns/event slower (JDK 25, fig5).
      */
     public static int flagOffArray(int from, int to, int widthPx, int heightPx,
                                    int[] outXPx, int[] outYPx, byte[] flags) {
