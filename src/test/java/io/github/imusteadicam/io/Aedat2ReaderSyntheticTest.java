@@ -229,6 +229,23 @@ class Aedat2ReaderSyntheticTest {
     }
 
     @Test
+    void dvs128EventsAreWrittenBackInJaersLayout() throws Exception {
+        String header = "#!AER-DAT2.0\r\n# AEChip: ch.unizh.ini.jaer.chip.retina.DVS128\r\n";
+        int on = (20 << 8) | (10 << 1);
+        int off = (5 << 8) | (127 << 1) | 1;
+        Path in = aedat2(dir, "dvs128-in.aedat", header, new int[] {on, 1, off, 2}, null);
+        Path out = dir.resolve("dvs128-out.aedat");
+        Aedat2Reader r = Aedat2Reader.open(in);
+        RoundTripTest.copy(r, (Aedat2Writer) RecordingFiles.create(out, r.info(), null)); // closes both
+        byte[] b = Files.readAllBytes(out);
+        java.nio.ByteBuffer records = java.nio.ByteBuffer.wrap(b, b.length - 16, 16);
+        assertEquals(on, records.getInt());
+        assertEquals(1, records.getInt());
+        assertEquals(off, records.getInt());
+        assertEquals(2, records.getInt());
+    }
+
+    @Test
     void imuScaleFromHeaderRegisterOrDefault() throws Exception {
         String h2000 = DAVIS240_HEADER.replace("GyroFullScaleDegPerSec1000", "GyroFullScaleDegPerSec2000")
                 .replace("ImuAccelScaleG8", "ImuAccelScaleG2");
