@@ -39,6 +39,7 @@ public final class ChunkStabilizer {
     private final int maxHeldEvents;
     private ImuListener listener;
     private BeforeWarp beforeWarp;
+    private boolean flagOffArray = true;
     private RecordingChunk held = new RecordingChunk(1024, 64);
     /** Where {@link #held} goes when it is released or flushed, so that the next held records find an empty chunk. */
     private RecordingChunk spare = new RecordingChunk(1024, 64);
@@ -60,6 +61,15 @@ public final class ChunkStabilizer {
 
     public void setImuListener(ImuListener l) {
         this.listener = l;
+    }
+
+    /**
+     * Whether warped events off the array get their flag set (the default, with the stabilizer's
+     * policy); off: they keep their off-array coordinates with flags untouched, for writers that test
+     * the coordinates themselves. Counted either way.
+     */
+    public void setFlagOffArray(boolean flag) {
+        this.flagOffArray = flag;
     }
 
     public void setBeforeWarp(BeforeWarp b) {
@@ -142,7 +152,11 @@ public final class ChunkStabilizer {
         if (beforeWarp != null) {
             beforeWarp.beforeWarp(events, stabilizer);
         }
-        stabilizer.warpInPlace(events);
+        if (flagOffArray) {
+            stabilizer.warpInPlace(events);
+        } else {
+            stabilizer.warpCoordinatesInPlace(events);
+        }
     }
 
     private void feed(ImuBatch imu) {

@@ -111,10 +111,12 @@ public final class FileStabilization {
     private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
             throws IOException, StabilizationRefusedException {
-        // Every writer leaves events off the array out (a file cannot hold them), so the core only flags
-        // them: compacting each chunk first would cost about 2 ns per event for nothing.
+        // Every writer leaves events off the array out (a file cannot hold them), so the core neither
+        // compacts the chunks (about 2 ns per event) nor sets their flags (about 2 ns per event off the
+        // array): it only counts them.
         Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
+        feeder.setFlagOffArray(false);
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
         long warpNs = 0;

@@ -238,6 +238,22 @@ public final class Stabilizer {
         return finish(batch, n, off);
     }
 
+    /**
+     * Warps x and y in place as {@link #warpInPlace} does with the FLAG policy, but leaves the flags
+     * alone: for consumers that test the coordinates themselves, as the file writers do (they leave
+     * events off the array out). Events off the array are counted all the same; returns how many
+     * there were. Saves the flag stores, which on a pan with a quarter of the events leaving the array
+     * cost as much as a third of the warp.
+     */
+    public int warpCoordinatesInPlace(EventBatch batch) {
+        int n = batch.size;
+        int off = walk(batch, MODE_ROUNDED, batch.xPx, batch.yPx, null, null, null);
+        stats.eventsIn += n;
+        stats.offArray += off;
+        stats.eventsOut += n;
+        return off;
+    }
+
     /** Warps {@code in} into {@code out} (cleared and grown as needed); {@code in} is not changed. */
     public int warp(EventBatch in, EventBatch out) {
         int n = in.size;

@@ -31,7 +31,7 @@ final class Aedat4PacketEncoder {
      * 28 uint32 count           32 Event structs {int64 t, int16 x, int16 y, uint8 polarity, 3 pad}
      * </pre>
      */
-    int events(EventBatch b, int from, int to, int xMaxPx, int yMaxPx, Aedat4ByteSink raw) {
+    int events(EventBatch b, int from, int to, int xMaxPx, int yMaxPx, long previousUs, Aedat4ByteSink raw) {
         int n = to - from;
         raw.reset();
         raw.ensureCapacity(EVENT_DATA_START + EVENT_BYTES * n);
@@ -40,29 +40,32 @@ final class Aedat4PacketEncoder {
         int[] y = b.yPx;
         byte[] pol = b.polarity;
         final byte[] a = raw.buf;
+        // The checks the caller relies on, in a loop of their own that vectorizes (fused into the
+        // encoding they cost 1-2 ns/event): the sign of (t - previous t), or-ed over the packet, tells
+        // whether any event went back in time (exact for steps under 2^63 us); int16 can only be
+        // exceeded on an array of unknown size.
+        boolean valid = n == 0 || (t[from] >= previousUs && (xMaxPx <= Short.MAX_VALUE && yMaxPx <= Short.MAX_VALUE
+                || fitsInt16(x, y, from, to, xMaxPx, yMaxPx)));
+        long steps = 0;
+        for (int i = from + 1; i < to; i++) {
+            steps |= t[i] - t[i - 1];
+        }
+        this.valid = valid && steps >= 0;
         int p = EVENT_DATA_START;
-        int written = 0;
-        long first = 0;
-        long last = 0;
         for (int i = from; i < to; i++) {
             int xi = x[i];
             int yi = y[i];
-            long ti = t[i];
             // Written in any case, kept only on the array (a file cannot hold the others): branch-free,
             // since off-array events come mixed with the others.
             int on = EventWarper.offArray(xi, yi, xMaxPx, yMaxPx) ^ 1;
-            ByteViews.LONG_LE.set(a, p, ti);
-            ByteViews.SHORT_LE.set(a, p + 8, (short) xi);
-            ByteViews.SHORT_LE.set(a, p + 10, (short) yi);
-            // polarity byte followed by the 3 padding bytes, zeroed
-            ByteViews.INT_LE.set(a, p + 12, pol[i] != 0 ? 1 : 0);
-            first = written == 0 ? ti : first;
-            last = on != 0 ? ti : last;
+            ByteViews.LONG_LE.set(a, p, t[i]);
+            // x, y, the polarity byte and the 3 zero padding bytes in one store
+            ByteViews.LONG_LE.set(a, p + 8, (xi & 0xFFFFL) | (yi & 0xFFFFL) << 16 | (pol[i] != 0 ? 1L << 32 : 0L));
             p += on * EVENT_BYTES;
-            written += on;
         }
-        firstUs = first;
-        lastUs = last;
+        int written = (p - EVENT_DATA_START) / EVENT_BYTES;
+        firstUs = written == 0 ? 0 : (long) ByteViews.LONG_LE.get(a, EVENT_DATA_START);
+        lastUs = written == 0 ? 0 : (long) ByteViews.LONG_LE.get(a, p - EVENT_BYTES);
         ByteBuffer bb = ByteBuffer.wrap(a).order(ByteOrder.LITTLE_ENDIAN);
         bb.putInt(0, p - 4);
         bb.putInt(4, 16);
@@ -75,9 +78,24 @@ final class Aedat4PacketEncoder {
         return written;
     }
 
+    /** Whether every event of [from, to) that lies on the array has int16 coordinates. */
+    private static boolean fitsInt16(int[] x, int[] y, int from, int to, int xMaxPx, int yMaxPx) {
+        for (int i = from; i < to; i++) {
+            if ((x[i] != (short) x[i] || y[i] != (short) y[i]) && EventWarper.offArray(x[i], y[i], xMaxPx, yMaxPx) == 0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** Timestamps of the first and last event written by the last {@link #events} call, us. */
     long firstUs;
     long lastUs;
+    /**
+     * False when the last {@link #events} call met an event before its predecessor (or before
+     * {@code previousUs}) or coordinates outside int16; its bytes are then not to be written.
+     */
+    boolean valid;
 
     /**
      * IMUPacket {elements: [IMU]}, vectors converted from the batch's source axes to DV's by {@code axes};

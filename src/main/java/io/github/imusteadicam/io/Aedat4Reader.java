@@ -355,8 +355,8 @@ public final class Aedat4Reader implements RecordingReader {
             x[k] = (short) ByteViews.SHORT_LE.get(a, p + 8);
             y[k] = (short) ByteViews.SHORT_LE.get(a, p + 10);
             pol[k] = a[p + 12] != 0 ? (byte) 1 : 0;
-            flags[k] = 0;
         }
+        Arrays.fill(flags, base, base + n, (byte) 0); // apart: a plain fill is cheaper than a store per event
         if (bad >= 0) {
             long prev = bad > 0 ? t[base + bad - 1] : lastEventUs;
             throw new Aedat4DataException("event timestamps go back in time: event " + bad + " of " + n + " has t="

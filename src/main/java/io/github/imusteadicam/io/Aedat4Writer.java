@@ -3,6 +3,7 @@ package io.github.imusteadicam.io;
 import io.github.imusteadicam.core.imu.AxisMapping;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.warp.EventWarper;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -235,31 +236,39 @@ public final class Aedat4Writer implements RecordingWriter {
 
     private void writeEvents(EventBatch e) throws IOException {
         int n = e.size;
-        long last = lastEventUs;
-        for (int i = 0; i < n; i++) {
-            long t = e.timestampUs[i];
-            int x = e.xPx[i];
-            int y = e.yPx[i];
-            if (t < last) {
-                throw new IOException("event " + i + " of the chunk has t=" + t + " us, before t=" + last
-                        + " us; AEDAT 4.0 events must be in time order (" + file + ")");
-            }
-            if ((x != (short) x || y != (short) y) && (xMaxPx == Integer.MAX_VALUE || yMaxPx == Integer.MAX_VALUE)) {
-                // (with a known array, events off it are left out below instead)
-                throw new IOException("event " + i + " at (" + x + ", " + y + ") does not fit AEDAT 4.0's int16 coordinates (" + file + ")");
-            }
-            last = t;
-        }
         for (int from = 0; from < n; from += options.eventsPerPacket) {
             int to = Math.min(n, from + options.eventsPerPacket);
-            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, raw);
+            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, lastEventUs, raw);
+            if (!encoder.valid) {
+                throw invalidEvent(e, from, to);
+            }
+            lastEventUs = e.timestampUs[to - 1];
             skippedEvents += (to - from) - written;
             if (written > 0) {
                 codec.compress(raw.buf, 0, raw.size, packed);
                 appendPacket(eventStreamId, written, encoder.firstUs, encoder.lastUs);
             }
         }
-        lastEventUs = last;
+    }
+
+    /** The error for the first event of [from, to) that the encoder refused (out of order, or too wide). */
+    private IOException invalidEvent(EventBatch e, int from, int to) {
+        long last = lastEventUs;
+        for (int i = from; i < to; i++) {
+            long t = e.timestampUs[i];
+            int x = e.xPx[i];
+            int y = e.yPx[i];
+            if (t < last) {
+                return new IOException("event " + i + " of the chunk has t=" + t + " us, before t=" + last
+                        + " us; AEDAT 4.0 events must be in time order (" + file + ")");
+            }
+            if ((x != (short) x || y != (short) y) && EventWarper.offArray(x, y, xMaxPx, yMaxPx) == 0) {
+                return new IOException("event " + i + " at (" + x + ", " + y + ") does not fit AEDAT 4.0's int16 coordinates ("
+                        + file + ")");
+            }
+            last = t;
+        }
+        throw new IllegalStateException("the encoder refused events [" + from + ", " + to + ") that pass every check");
     }
 
     private void writeImu(ImuBatch imu) throws IOException {

@@ -256,6 +256,44 @@ class StabilizerWarpTest {
     }
 
     @Test
+    void coordinatesOnlyWarpGivesTheFlaggedWarpsPixelsAndCountsAndLeavesTheFlags() {
+        for (WarpModel model : WarpModel.values()) {
+            StabilizerConfig cfg = exact().setWarpModel(model).setOffArrayPolicy(OffArrayPolicy.FLAG);
+            Stabilizer flagged = new Stabilizer(cfg);
+            Stabilizer plain = new Stabilizer(cfg);
+            for (long t = 0; t <= 100_000; t += 1000) {
+                double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
+                flagged.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+                plain.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+            }
+            Random rnd = new Random(5);
+            int n = 20_000;
+            EventBatch a = new EventBatch(n);
+            for (int i = 0; i < n; i++) {
+                a.add(5L * i, rnd.nextInt(240), rnd.nextInt(180), true);
+            }
+            EventBatch b = new EventBatch(n);
+            for (int i = 0; i < n; i++) {
+                b.addFrom(a, i);
+            }
+            // flags the caller set stay as they were
+            for (int i = 0; i < n; i += 7) {
+                b.flags[i] = 2;
+            }
+            byte[] before = b.flags.clone();
+            int kept = flagged.warpInPlace(a);
+            int off = plain.warpCoordinatesInPlace(b);
+            assertEquals(n, kept);
+            assertEquals(flagged.stats().offArray, off, model.toString());
+            assertTrue(off > 0, "the shake moves some events off the array");
+            assertEquals(flagged.stats().toString(), plain.stats().toString(), model.toString());
+            assertEquals(java.util.Arrays.toString(a.xPx), java.util.Arrays.toString(b.xPx), model.toString());
+            assertEquals(java.util.Arrays.toString(a.yPx), java.util.Arrays.toString(b.yPx), model.toString());
+            assertEquals(java.util.Arrays.toString(before), java.util.Arrays.toString(b.flags), model.toString());
+        }
+    }
+
+    @Test
     void offArrayEventsAreDroppedOrFlaggedAndCounted() {
         for (OffArrayPolicy policy : OffArrayPolicy.values()) {
             Stabilizer st = new Stabilizer(exact().setOffArrayPolicy(policy));

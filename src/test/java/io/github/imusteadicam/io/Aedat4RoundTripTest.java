@@ -162,6 +162,49 @@ class Aedat4RoundTripTest {
         }
     }
 
+    @Test
+    void writerRejectsEventsOutOfTimeOrderAcrossPacketsAndChunks() throws Exception {
+        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingChunk c = new RecordingChunk(8, 0);
+        for (int t = 100; t < 106; t++) {
+            c.events.add(t, 1, 1, true);
+        }
+        c.events.add(104, 1, 1, true); // back in time, in the second packet of 4
+        Path out = tmp.resolve("bad2.aedat4");
+        try (RecordingWriter w = Aedat4Writer.create(out, info, new Aedat4Writer.Options().eventsPerPacket(4))) {
+            java.io.IOException e = org.junit.jupiter.api.Assertions.assertThrows(java.io.IOException.class, () -> w.write(c));
+            assertTrue(e.getMessage().contains("event 6 ") && e.getMessage().contains("time order"), e.getMessage());
+        }
+        RecordingChunk first = new RecordingChunk(4, 0);
+        first.events.add(200, 1, 1, true);
+        first.events.add(201, 1, 1, true);
+        RecordingChunk second = new RecordingChunk(4, 0);
+        second.events.add(200, 2, 2, true); // before the previous chunk's last event
+        try (RecordingWriter w = Aedat4Writer.create(tmp.resolve("bad3.aedat4"), info)) {
+            w.write(first);
+            java.io.IOException e = org.junit.jupiter.api.Assertions.assertThrows(java.io.IOException.class, () -> w.write(second));
+            assertTrue(e.getMessage().contains("event 0 ") && e.getMessage().contains("t=201"), e.getMessage());
+        }
+    }
+
+    @Test
+    void coordinatesBeyondInt16OffAKnownArrayAreLeftOutNotRefused() throws Exception {
+        RecordingChunk c = new RecordingChunk(4, 0);
+        c.events.add(100, 5, 5, true);
+        c.events.add(101, 40_000, 5, true);
+        c.events.add(102, 5, -70_000, true);
+        RecordingInfo known = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
+        Path out = tmp.resolve("known.aedat4");
+        try (Aedat4Writer w = Aedat4Writer.create(out, known, new Aedat4Writer.Options())) {
+            w.write(c);
+            w.close();
+            assertEquals(2, w.skippedEvents());
+        }
+        Aedat4Content back = Aedat4Content.read(out);
+        assertEquals(1, back.events.size);
+        assertEquals(100, back.events.timestampUs[0]);
+    }
+
     static long copy(Path src, Path out, Aedat4Writer.Options options) throws Exception {
         try (RecordingReader r = Aedat4Reader.open(src);
                 Aedat4Writer w = Aedat4Writer.create(out, r.info(), options)) {

@@ -108,7 +108,8 @@ public final class EventWarper {
     private static final int FLAG_BLOCK = 256;
 
     /**
-     * Sets the flags of [from, to) from the output coordinates and returns how many left the array.
+     * Sets the flags of [from, to) from the output coordinates and returns how many left the array
+     * ({@code flags} null: only counts them).
      * Block by block: the count is a plain int reduction and the flag store a plain byte store, two
      * loops that each vectorize (one loop doing both does not); off-array events come in bursts (the
      * array's edges during a large swing), so most blocks need only the cheap count and a clear. The
@@ -119,6 +120,15 @@ public final class EventWarper {
         final int wMax = widthPx - 1;
         final int hMax = heightPx - 1;
         int total = 0;
+        if (flags == null) {
+            // count only (the caller tests the coordinates itself)
+            for (int i = from; i < to; i++) {
+                int ui = outXPx[i];
+                int vi = outYPx[i];
+                total += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
+            }
+            return total;
+        }
         for (int b = from; b < to; b += FLAG_BLOCK) {
             final int e = Math.min(to, b + FLAG_BLOCK);
             int off = 0;
