@@ -277,6 +277,13 @@ final class PacketStabilizer {
             final ConstantWarp w = st.selectPiece(t);
             final long s0 = w.startUs();
             final long s1 = w.endUs();
+            // No step between two times of a piece shorter than the jump threshold can be a jump, so
+            // the piece's events are unwrapped against its first one and the clock moves once, at the end.
+            final boolean near = s0 != Long.MIN_VALUE && s1 != Long.MAX_VALUE && s1 - s0 <= clock.jumpThresholdUs();
+            final int baseRaw = clock.lastRawUs();
+            final long baseUs = clock.lastUs();
+            int lastRaw = baseRaw;
+            long lastUs = baseUs;
             int pieceN = 0;
             int pieceOff = 0;
             haveT = false;
@@ -294,13 +301,26 @@ final class PacketStabilizer {
                 if (i >= size) {
                     break;
                 }
-                t = clock.unwrap(el[i].timestamp);
-                jumped = clock.jumped();
-                if (jumped || t < s0 || t >= s1) {
-                    haveT = true;
-                    break;
+                if (near) {
+                    int raw = el[i].timestamp;
+                    t = TimestampUnwrapper.step(baseUs, baseRaw, raw);
+                    if (t < s0 || t >= s1) {
+                        break; // the clock unwraps this one above, after it has caught up
+                    }
+                    lastRaw = raw;
+                    lastUs = t;
+                } else {
+                    t = clock.unwrap(el[i].timestamp);
+                    jumped = clock.jumped();
+                    if (jumped || t < s0 || t >= s1) {
+                        haveT = true;
+                        break;
+                    }
                 }
                 newest = Math.max(newest, t);
+            }
+            if (near) {
+                clock.advanceTo(lastRaw, lastUs);
             }
             st.countWarped(pieceN, pieceOff);
             n += pieceN;
@@ -321,18 +341,17 @@ final class PacketStabilizer {
     }
 
     /**
-     * Puts event e at the stabilized core pixel (xPx, yPx; y down) in jAER's coordinates (y up) and,
-     * when it moved, recomputes its raw address with the chip's extractor.
+     * Puts event e at the stabilized core pixel (xPx, yPx; y down) in jAER's coordinates (y up) and
+     * recomputes its raw address with the chip's extractor. Unconditionally: a test whether the event
+     * moved is a branch the processor cannot predict while the camera slows and turns.
      */
     private static void moveTo(BasicEvent e, int xPx, int yPx, int sizeYm1, EventExtractor2D ex) {
         short x = (short) xPx;
         short y = (short) (sizeYm1 - yPx);
-        if (x != e.x || y != e.y) {
-            e.x = x;
-            e.y = y;
-            if (ex != null) {
-                e.address = ex.getAddressFromCell(x, y, e.getType());
-            }
+        e.x = x;
+        e.y = y;
+        if (ex != null) {
+            e.address = ex.getAddressFromCell(x, y, e.getType());
         }
     }
 

@@ -51,9 +51,27 @@ public final class TimestampUnwrapper {
             return lastUs;
         }
         jumped = false;
+        lastUs = step(lastUs, lastRaw, rawUs);
         lastRaw = rawUs;
-        lastUs += d;
         return lastUs;
+    }
+
+    /**
+     * The unwrapped time of {@code rawUs}, a step of less than 2^31 us from {@code fromRawUs}, whose
+     * unwrapped time is {@code fromUs}: int arithmetic, so that a step across the overflow stays small.
+     */
+    public static long step(long fromUs, int fromRawUs, int rawUs) {
+        return fromUs + (rawUs - fromRawUs);
+    }
+
+    /**
+     * Moves the timeline to {@code rawUs} at {@code us}, which the caller unwrapped with {@link #step}
+     * from {@link #lastRawUs()} and {@link #lastUs()} through steps that were no jumps (it must be started).
+     */
+    public void advanceTo(int rawUs, long us) {
+        jumped = false;
+        lastRaw = rawUs;
+        lastUs = us;
     }
 
     private void start(int rawUs) {

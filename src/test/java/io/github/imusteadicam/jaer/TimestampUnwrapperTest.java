@@ -21,6 +21,30 @@ class TimestampUnwrapperTest {
     }
 
     @Test
+    void stepsTakenByTheCallerAndAdvanceToContinueTheSameTimeline() {
+        TimestampUnwrapper u = new TimestampUnwrapper(100_000);
+        TimestampUnwrapper ref = new TimestampUnwrapper(100_000);
+        int base = Integer.MAX_VALUE - 300;
+        long baseUs = u.unwrap(base);
+        ref.unwrap(base);
+        // a caller's run of events across the overflow, unwrapped against the run's first event
+        int[] raws = {base + 100, base + 50, base + 400, base + 900};
+        long t = 0;
+        for (int raw : raws) {
+            t = TimestampUnwrapper.step(baseUs, base, raw);
+            assertEquals(ref.unwrap(raw), t);
+        }
+        assertEquals((long) Integer.MAX_VALUE + 600, t);
+        u.advanceTo(base + 900, t);
+        assertEquals(ref.unwrap(base + 2000), u.unwrap(base + 2000));
+        assertFalse(u.jumped());
+        int back = base + 2000 - 1_000_000; // 1 s back from the advanced state: a jump
+        assertEquals(back, u.unwrap(back));
+        assertTrue(u.jumped());
+        assertEquals(1, u.jumps());
+    }
+
+    @Test
     void smallBackwardStepsAreNotJumps() {
         TimestampUnwrapper u = new TimestampUnwrapper(100_000);
         assertEquals(500_000, u.unwrap(500_000));
