@@ -317,6 +317,8 @@ public final class Stabilizer {
         int i = 0;
         boolean located = false;
         boolean pieceValid = false;
+        int off = 0;
+        int flaggedTo = 0;
         while (i < n) {
             final long t = ts[i];
             if (latest) {
@@ -357,10 +359,19 @@ public final class Stabilizer {
                 }
             }
             i = j;
+            // The bounds pass goes over windows of a few thousand events, while their coordinates are
+            // still in the cache: one pass per run would be too short a loop, one over the whole batch
+            // read every coordinate back from memory (0.2-0.7 ns/event on batches of 1 M).
+            if (mode != MODE_SUBPIXEL && (i - flaggedTo >= BOUNDS_WINDOW || i == n)) {
+                off += EventWarper.flagOffArray(flaggedTo, i, w, h, outX, outY, flags);
+                flaggedTo = i;
+            }
         }
-        // One bounds pass over the whole batch: cheaper than one per run.
-        return mode == MODE_SUBPIXEL ? 0 : EventWarper.flagOffArray(0, n, w, h, outX, outY, flags);
+        return off;
     }
+
+    /** Events per bounds pass of {@link #walk}: 36 KiB of coordinates and flags, well inside the L2 cache. */
+    private static final int BOUNDS_WINDOW = 4096;
 
     private void count(TransformSegment.Kind kind, int n) {
         switch (kind) {
