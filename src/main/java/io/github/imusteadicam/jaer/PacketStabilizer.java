@@ -46,6 +46,8 @@ final class PacketStabilizer {
 
     private final EventBatch batch = new EventBatch(1 << 16);
     private int[] source = new int[1 << 16];
+    /** Raw event times of the events in {@link #batch} before they are unwrapped. */
+    private int[] rawUs = new int[1 << 16];
     private long[] keepTsUs = new long[1 << 10];
     private int[] keepSource = new int[1 << 10];
 
@@ -213,19 +215,26 @@ final class PacketStabilizer {
         final int[] ys = batch.yPx;
         final int[] src = source;
         final int ym1 = sizeYm1;
-        final TimestampUnwrapper clock = eventClock;
+        if (rawUs.length < base + size) {
+            rawUs = Arrays.copyOf(rawUs, Math.max(base + size, rawUs.length * 2));
+        }
+        final int[] raw = rawUs;
         int n = base;
         for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
             BasicEvent e = el[i];
-            long t = clock.unwrap(e.timestamp);
-            if (clock.jumped()) {
-                t = eventJump();
-            }
-            ts[n] = t;
+            raw[n] = e.timestamp;
             xs[n] = e.x;
             ys[n] = ym1 - e.y;
             src[n] = i;
             n++;
+        }
+        // then the times in one run (one call per jump): unwrapped one by one, the clock's state made
+        // a store-to-load chain through memory
+        for (int k = base; k < n; ) {
+            k = eventClock.unwrapRun(raw, ts, k, n);
+            if (eventClock.jumped()) {
+                ts[k - 1] = eventJump();
+            }
         }
         batch.size = n;
         if (n > base) {

@@ -57,6 +57,37 @@ public final class TimestampUnwrapper {
     }
 
     /**
+     * Unwraps {@code rawUs[from, to)} into {@code outUs} as {@link #unwrap} one by one would, with the
+     * state in registers, and stops after the first jump. Returns the index after the last value
+     * unwrapped; {@link #jumped()} then tells whether that one was a jump.
+     */
+    public int unwrapRun(int[] rawUs, long[] outUs, int from, int to) {
+        int i = from;
+        if (i < to && !started) {
+            outUs[i] = unwrap(rawUs[i]);
+            i++;
+        }
+        int last = lastRaw;
+        long us = lastUs;
+        for (; i < to; i++) {
+            int raw = rawUs[i];
+            if (raw - last < -jumpThresholdUs) {
+                lastRaw = last;
+                lastUs = us;
+                outUs[i] = unwrap(raw); // records the jump
+                return i + 1;
+            }
+            us = step(us, last, raw);
+            last = raw;
+            outUs[i] = us;
+        }
+        lastRaw = last;
+        lastUs = us;
+        jumped = false;
+        return to;
+    }
+
+    /**
      * The unwrapped time of {@code rawUs}, a step of less than 2^31 us from {@code fromRawUs}, whose
      * unwrapped time is {@code fromUs}: int arithmetic, so that a step across the overflow stays small.
      */
