@@ -28,6 +28,14 @@ class StabilizerWarpTest {
         }
     }
 
+    /** 100 ms of a shake at 1 kHz: up to 150 deg/s pan, 200 deg/s tilt, 30 deg/s roll. */
+    private static void shake(Stabilizer st) {
+        for (long t = 0; t <= 100_000; t += 1000) {
+            double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
+            st.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
+        }
+    }
+
     private static float[] subPixel(Stabilizer st, long tUs, int x, int y) {
         EventBatch b = new EventBatch(1);
         b.add(tUs, x, y, true);
@@ -203,11 +211,8 @@ class StabilizerWarpTest {
                             .setOffArrayPolicy(OffArrayPolicy.FLAG);
                     Stabilizer batchSt = new Stabilizer(cfg);
                     Stabilizer eventSt = new Stabilizer(cfg);
-                    for (long t = 0; t <= 100_000; t += 1000) {
-                        double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
-                        batchSt.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
-                        eventSt.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
-                    }
+                    shake(batchSt);
+                    shake(eventSt);
                     Random rnd = new Random(3);
                     int n = 60_000;
                     EventBatch b = new EventBatch(n);
@@ -261,11 +266,8 @@ class StabilizerWarpTest {
             StabilizerConfig cfg = exact().setWarpModel(model).setOffArrayPolicy(OffArrayPolicy.FLAG);
             Stabilizer flagged = new Stabilizer(cfg);
             Stabilizer plain = new Stabilizer(cfg);
-            for (long t = 0; t <= 100_000; t += 1000) {
-                double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
-                flagged.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
-                plain.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
-            }
+            shake(flagged);
+            shake(plain);
             Random rnd = new Random(5);
             int n = 20_000;
             EventBatch a = new EventBatch(n);
