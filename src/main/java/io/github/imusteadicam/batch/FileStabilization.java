@@ -112,8 +112,8 @@ public final class FileStabilization {
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
             throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
-        // compacts the chunks (about 2 ns per event) nor sets their flags (about 2 ns per event off the
-        // array): it only counts them.
+        // compacts the chunks (about 2 ns per event) nor sets their flags (a quarter of the warp on a
+        // pan that moves a quarter of the events off the array): it only counts them.
         Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
         feeder.setFlagOffArray(false);

@@ -243,14 +243,12 @@ public final class Stabilizer {
      * alone: for consumers that test the coordinates themselves, as the file writers do (they leave
      * events off the array out). Events off the array are counted all the same; returns how many
      * there were. Saves the flag stores, which on a pan with a quarter of the events leaving the array
-     * cost as much as a third of the warp.
+     * cost a quarter of the warp.
      */
     public int warpCoordinatesInPlace(EventBatch batch) {
         int n = batch.size;
         int off = walk(batch, MODE_ROUNDED, batch.xPx, batch.yPx, null, null, null);
-        stats.eventsIn += n;
-        stats.offArray += off;
-        stats.eventsOut += n;
+        countEvents(n, off, n);
         return off;
     }
 
@@ -275,13 +273,18 @@ public final class Stabilizer {
     }
 
     private int finish(EventBatch b, int n, int off) {
-        stats.eventsIn += n;
-        stats.offArray += off;
         if (off > 0 && config.offArrayPolicy() == OffArrayPolicy.DROP) {
             compact(b, n);
         }
-        stats.eventsOut += b.size;
+        countEvents(n, off, b.size);
         return b.size;
+    }
+
+    /** Adds n warped events, off of them off the array, out of them kept, to the counts. */
+    private void countEvents(int n, int off, int out) {
+        stats.eventsIn += n;
+        stats.offArray += off;
+        stats.eventsOut += out;
     }
 
     private static void compact(EventBatch b, int n) {
@@ -435,9 +438,7 @@ public final class Stabilizer {
             return;
         }
         int off = eventPieceOff;
-        stats.eventsIn += n;
-        stats.offArray += off;
-        stats.eventsOut += config.offArrayPolicy() == OffArrayPolicy.DROP ? n - off : n;
+        countEvents(n, off, config.offArrayPolicy() == OffArrayPolicy.DROP ? n - off : n);
         count(eventPieceKind, n);
         eventPieceEvents = 0;
         eventPieceOff = 0;

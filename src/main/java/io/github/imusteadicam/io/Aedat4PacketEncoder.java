@@ -81,11 +81,16 @@ final class Aedat4PacketEncoder {
     /** Whether every event of [from, to) that lies on the array has int16 coordinates. */
     private static boolean fitsInt16(int[] x, int[] y, int from, int to, int xMaxPx, int yMaxPx) {
         for (int i = from; i < to; i++) {
-            if ((x[i] != (short) x[i] || y[i] != (short) y[i]) && EventWarper.offArray(x[i], y[i], xMaxPx, yMaxPx) == 0) {
+            if (keptButTooWide(x[i], y[i], xMaxPx, yMaxPx)) {
                 return false;
             }
         }
         return true;
+    }
+
+    /** Whether event (xPx, yPx) lies on the array [0, xMaxPx] x [0, yMaxPx], so is written, but outside int16. */
+    static boolean keptButTooWide(int xPx, int yPx, int xMaxPx, int yMaxPx) {
+        return (xPx != (short) xPx || yPx != (short) yPx) && EventWarper.offArray(xPx, yPx, xMaxPx, yMaxPx) == 0;
     }
 
     /** Timestamps of the first and last event written by the last {@link #events} call, us. */

@@ -3,7 +3,6 @@ package io.github.imusteadicam.io;
 import io.github.imusteadicam.core.imu.AxisMapping;
 
 import io.github.imusteadicam.core.EventBatch;
-import io.github.imusteadicam.core.warp.EventWarper;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -262,7 +261,7 @@ public final class Aedat4Writer implements RecordingWriter {
                 return new IOException("event " + i + " of the chunk has t=" + t + " us, before t=" + last
                         + " us; AEDAT 4.0 events must be in time order (" + file + ")");
             }
-            if ((x != (short) x || y != (short) y) && EventWarper.offArray(x, y, xMaxPx, yMaxPx) == 0) {
+            if (Aedat4PacketEncoder.keptButTooWide(x, y, xMaxPx, yMaxPx)) {
                 return new IOException("event " + i + " at (" + x + ", " + y + ") does not fit AEDAT 4.0's int16 coordinates ("
                         + file + ")");
             }

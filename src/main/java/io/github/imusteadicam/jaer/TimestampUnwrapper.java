@@ -42,8 +42,7 @@ public final class TimestampUnwrapper {
             start(rawUs);
             return lastUs;
         }
-        int d = rawUs - lastRaw; // int arithmetic: a step across the overflow stays small
-        if (d < -jumpThresholdUs) {
+        if (isJump(lastRaw, rawUs)) {
             jumped = true;
             jumps++;
             lastRaw = rawUs;
@@ -71,7 +70,7 @@ public final class TimestampUnwrapper {
         long us = lastUs;
         for (; i < to; i++) {
             int raw = rawUs[i];
-            if (raw - last < -jumpThresholdUs) {
+            if (isJump(last, raw)) {
                 lastRaw = last;
                 lastUs = us;
                 outUs[i] = unwrap(raw); // records the jump
@@ -85,6 +84,11 @@ public final class TimestampUnwrapper {
         lastUs = us;
         jumped = false;
         return to;
+    }
+
+    /** Whether the step from {@code fromRawUs} to {@code rawUs} goes back by more than the threshold. */
+    private boolean isJump(int fromRawUs, int rawUs) {
+        return rawUs - fromRawUs < -jumpThresholdUs; // int arithmetic: a step across the overflow stays small
     }
 
     /**
