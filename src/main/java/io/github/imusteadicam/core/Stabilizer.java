@@ -354,11 +354,11 @@ public final class Stabilizer {
             } else {
                 count(segment.kind, j - i);
                 if (truncate) {
-                    EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run, outX, outY);
+                    EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run.c, outX, outY);
                 } else if (affine) {
-                    EventWarper.warpAffine(in.xPx, in.yPx, i, j, run, outX, outY);
+                    EventWarper.warpAffine(in.xPx, in.yPx, i, j, run.c, outX, outY);
                 } else {
-                    EventWarper.warpProjective(in.xPx, in.yPx, i, j, run, outX, outY, projectiveU, projectiveV);
+                    EventWarper.warpProjective(in.xPx, in.yPx, i, j, run.c, outX, outY, projectiveU, projectiveV);
                 }
             }
             i = j;

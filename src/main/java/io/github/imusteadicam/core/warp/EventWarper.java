@@ -6,6 +6,11 @@ package io.github.imusteadicam.core.warp;
  * invariants and the body is straight-line float arithmetic over int arrays, which the JIT turns
  * into SIMD code: the homography applied to (x, y) and rounding. The array-bounds test is a second,
  * equally simple pass.
+ *
+ * <p>The kernels take the piece's coefficients as an array ({@link TransformSegment#c}), not the
+ * piece: read through the piece object inside the kernel, the JIT compiled slower loops (JDK 25:
+ * ROTATION 5.2 against 3.9 ns/event on fig5, side by side; on JDK 17 the 16.16 loop on its own
+ * stayed scalar in a harness). docs/performance.md has the measurements.
  */
 public final class EventWarper {
     /**
@@ -19,17 +24,16 @@ public final class EventWarper {
     private EventWarper() {}
 
     /**
-     * Affine warp (last homography row 0 0 1) of the run [from, to) with the segment's constant
-     * coefficients {@code c} (a piece from {@link TransformSegment#narrowTo}), rounded to the nearest
-     * pixel. Writes outX/outY; {@link #flagOffArray} sets the flags afterwards, once for a whole batch.
+     * Affine warp (last homography row 0 0 1) of the run [from, to) with constant coefficients
+     * {@code c} (row-major 3x3, those of a piece from {@link TransformSegment#narrowTo}), rounded to the
+     * nearest pixel. Writes outX/outY; {@link #flagOffArray} sets the flags afterwards.
      *
      * <p>In 16.16 fixed point: integer multiply-adds and an arithmetic shift (which is floor) vectorize
      * on every JDK, where float-to-int casts do not on JDK 17. Quantizing the coefficients to 2^-16
      * moves a pixel by at most (|x| + |y| + 1) 2^-17, under 0.01 px on a 640 x 480 array.
      */
-    public static void warpAffine(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+    public static void warpAffine(int[] xPx, int[] yPx, int from, int to, float[] c,
                                   int[] outXPx, int[] outYPx) {
-        final float[] c = s.c;
         if (!fitsFixedPoint(c)) {
             warpAffineFloat(xPx, yPx, from, to, c, outXPx, outYPx);
             return;
@@ -79,9 +83,8 @@ public final class EventWarper {
      * casts to int. Each loop vectorizes where the fused one does not (measured 2-3x faster on JDK 17
      * and 25). The scratch arrays hold {@link #PROJECTIVE_SCRATCH} floats and belong to the caller.
      */
-    public static void warpProjective(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+    public static void warpProjective(int[] xPx, int[] yPx, int from, int to, float[] c,
                                       int[] outXPx, int[] outYPx, float[] scratchU, float[] scratchV) {
-        final float[] c = s.c;
         final float c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3], c4 = c[4], c5 = c[5], c6 = c[6], c7 = c[7], c8 = c[8];
         for (int b = from; b < to; b += PROJECTIVE_SCRATCH) {
             final int e = Math.min(to, b + PROJECTIVE_SCRATCH);
@@ -152,9 +155,8 @@ public final class EventWarper {
     }
 
     /** Truncation toward zero (jAER's behaviour), for comparisons only: simple, not tuned. */
-    public static void warpTruncated(int[] xPx, int[] yPx, int from, int to, TransformSegment s,
+    public static void warpTruncated(int[] xPx, int[] yPx, int from, int to, float[] c,
                                      int[] outXPx, int[] outYPx) {
-        final float[] c = s.c;
         for (int i = from; i < to; i++) {
             float x = xPx[i];
             float y = yPx[i];
