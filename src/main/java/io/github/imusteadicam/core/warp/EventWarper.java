@@ -117,6 +117,8 @@ public final class EventWarper {
      * loops that each vectorize (one loop doing both does not); off-array events come in bursts (the
      * array's edges during a large swing), so most blocks need only the cheap count and a clear. The
      * test is {@link #offArray} written out: calling it here measured 0.3 ns/event slower (JDK 25, fig5).
+     * The count loop is written out in both paths for the same reason: one private helper for both
+     * measured slower in 5 of 6 JVMs (JDK 25, PAPER fig5: 2.57-5.4 against 2.54-2.59 ns/event).
      */
     public static int flagOffArray(int from, int to, int widthPx, int heightPx,
                                    int[] outXPx, int[] outYPx, byte[] flags) {
