@@ -109,6 +109,17 @@ public class WarpBenchmark {
     }
 
     /**
+     * The batch tool's call: the same warp, off-array events counted but not flagged (the file
+     * writers test the coordinates themselves). The difference to {@link #warpInPlace} is the cost of
+     * the flag bytes.
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public int warpCoordinatesInPlace() {
+        return stabilizer.warpCoordinatesInPlace(batch);
+    }
+
+    /**
      * For scale: a straightforward per-event interpolated homography (the newest IMU interval's
      * coefficients, Math.floor rounding, a division and a branch per event), as a first version would
      * be written. Not the product's code.
