@@ -29,11 +29,14 @@ class StabilizerWarpTest {
     }
 
     /** 100 ms of a shake at 1 kHz: up to 150 deg/s pan, 200 deg/s tilt, 30 deg/s roll. */
-    private static void shake(Stabilizer st) {
+    /** A stabilizer with config {@code cfg} that has been fed 100 ms of a 6-7 Hz shake. */
+    private static Stabilizer shaken(StabilizerConfig cfg) {
+        Stabilizer st = new Stabilizer(cfg);
         for (long t = 0; t <= 100_000; t += 1000) {
             double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
             st.addImuSample(t, 150 * Math.cos(2 * Math.PI * 6 * t * 1e-6), 200 * s, 30 * s);
         }
+        return st;
     }
 
     private static float[] subPixel(Stabilizer st, long tUs, int x, int y) {
@@ -209,10 +212,8 @@ class StabilizerWarpTest {
                 for (EventTiming timing : EventTiming.values()) {
                     StabilizerConfig cfg = exact().setWarpModel(model).setRounding(rounding).setTiming(timing)
                             .setOffArrayPolicy(OffArrayPolicy.FLAG);
-                    Stabilizer batchSt = new Stabilizer(cfg);
-                    Stabilizer eventSt = new Stabilizer(cfg);
-                    shake(batchSt);
-                    shake(eventSt);
+                    Stabilizer batchSt = shaken(cfg);
+                    Stabilizer eventSt = shaken(cfg);
                     Random rnd = new Random(3);
                     int n = 60_000;
                     EventBatch b = new EventBatch(n);
@@ -264,10 +265,8 @@ class StabilizerWarpTest {
     void coordinatesOnlyWarpGivesTheFlaggedWarpsPixelsAndCountsAndLeavesTheFlags() {
         for (WarpModel model : WarpModel.values()) {
             StabilizerConfig cfg = exact().setWarpModel(model).setOffArrayPolicy(OffArrayPolicy.FLAG);
-            Stabilizer flagged = new Stabilizer(cfg);
-            Stabilizer plain = new Stabilizer(cfg);
-            shake(flagged);
-            shake(plain);
+            Stabilizer flagged = shaken(cfg);
+            Stabilizer plain = shaken(cfg);
             Random rnd = new Random(5);
             int n = 20_000;
             EventBatch a = new EventBatch(n);
