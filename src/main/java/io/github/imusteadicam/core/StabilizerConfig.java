@@ -1,6 +1,7 @@
 package io.github.imusteadicam.core;
 
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
@@ -16,6 +17,7 @@ import io.github.imusteadicam.core.warp.WarpModel;
  */
 public final class StabilizerConfig {
     private CameraGeometry camera;
+    private LensDistortion lensDistortion = LensDistortion.NONE;
     private WarpModel warpModel = WarpModel.ROTATION;
     private IntegrationMethod integration = IntegrationMethod.QUATERNION;
     private EventTiming timing = EventTiming.INTERPOLATED;
@@ -38,6 +40,7 @@ public final class StabilizerConfig {
 
     public StabilizerConfig copy() {
         StabilizerConfig c = new StabilizerConfig(camera);
+        c.lensDistortion = lensDistortion;
         c.warpModel = warpModel;
         c.integration = integration;
         c.timing = timing;
@@ -62,6 +65,19 @@ public final class StabilizerConfig {
 
     public StabilizerConfig setCamera(CameraGeometry camera) {
         this.camera = java.util.Objects.requireNonNull(camera, "camera");
+        return this;
+    }
+
+    public LensDistortion lensDistortion() {
+        return lensDistortion;
+    }
+
+    /**
+     * The camera's lens distortion (default {@link LensDistortion#NONE}, the pinhole camera). With one,
+     * events are undistorted, warped and distorted again, so the output stays in sensor pixels.
+     */
+    public StabilizerConfig setLensDistortion(LensDistortion d) {
+        this.lensDistortion = java.util.Objects.requireNonNull(d, "lensDistortion");
         return this;
     }
 

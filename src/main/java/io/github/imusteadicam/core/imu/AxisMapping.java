@@ -28,11 +28,101 @@ public final class AxisMapping {
     private final String name;
     private final int[] sourceAxis;
     private final double[] sign;
+    /** A general rotation (row-major 3x3, source to camera), or null for a signed permutation. */
+    private final double[] matrix;
 
     private AxisMapping(String name, int sx, int sy, int sz, double gx, double gy, double gz) {
         this.name = name;
         this.sourceAxis = new int[] {sx, sy, sz};
         this.sign = new double[] {gx, gy, gz};
+        this.matrix = null;
+    }
+
+    private AxisMapping(String name, double[] rotation) {
+        this.name = name;
+        this.sourceAxis = null;
+        this.sign = null;
+        this.matrix = rotation.clone();
+    }
+
+    /** Largest deviation of R R^T from the identity, and of det R from 1, accepted as a rotation. */
+    public static final double ROTATION_TOLERANCE = 1e-4;
+
+    /**
+     * A mapping by a rotation matrix: camera = R source, with R row-major 3x3 (for example a
+     * calibration's IMU-to-camera rotation). A signed permutation (every entry within
+     * {@link #ROTATION_TOLERANCE} of 0 or +-1) becomes the exact permutation, so that it maps exactly.
+     *
+     * @throws IllegalArgumentException unless R is a proper rotation within {@link #ROTATION_TOLERANCE}
+     */
+    public static AxisMapping ofRotation(String name, double[] rowMajor) {
+        String problem = rotationProblem(rowMajor);
+        if (problem != null) {
+            throw new IllegalArgumentException(problem);
+        }
+        int[] axis = new int[3];
+        int[] sgn = new int[3];
+        boolean permutation = true;
+        for (int row = 0; row < 3 && permutation; row++) {
+            int found = -1;
+            for (int col = 0; col < 3; col++) {
+                double v = rowMajor[3 * row + col];
+                if (Math.abs(Math.abs(v) - 1) <= ROTATION_TOLERANCE) {
+                    found = col;
+                    sgn[row] = v > 0 ? 1 : -1;
+                } else if (Math.abs(v) > ROTATION_TOLERANCE) {
+                    permutation = false;
+                }
+            }
+            permutation &= found >= 0;
+            axis[row] = found;
+        }
+        return permutation ? of(name, axis, sgn) : new AxisMapping(name, rowMajor);
+    }
+
+    /**
+     * Why {@code rowMajor} is not a proper rotation (9 finite entries, R R^T = I and det R = +1 within
+     * {@link #ROTATION_TOLERANCE}), or null when it is one.
+     */
+    public static String rotationProblem(double[] rowMajor) {
+        if (rowMajor == null || rowMajor.length != 9) {
+            return "a rotation needs 9 entries (3x3, row-major)";
+        }
+        for (double v : rowMajor) {
+            if (!Double.isFinite(v)) {
+                return "rotation entries must be finite, got " + java.util.Arrays.toString(rowMajor);
+            }
+        }
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double dot = 0;
+                for (int k = 0; k < 3; k++) {
+                    dot += rowMajor[3 * i + k] * rowMajor[3 * j + k];
+                }
+                if (Math.abs(dot - (i == j ? 1 : 0)) > ROTATION_TOLERANCE) {
+                    return "not a rotation (rows not orthonormal): " + java.util.Arrays.toString(rowMajor);
+                }
+            }
+        }
+        double[] m = rowMajor;
+        double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
+                + m[2] * (m[3] * m[7] - m[4] * m[6]);
+        if (Math.abs(det - 1) > ROTATION_TOLERANCE) {
+            return "not a proper rotation (determinant " + det + ", a reflection): " + java.util.Arrays.toString(rowMajor);
+        }
+        return null;
+    }
+
+    /** This mapping as a row-major 3x3 matrix: camera = M source. */
+    public double[] matrix() {
+        if (matrix != null) {
+            return matrix.clone();
+        }
+        double[] m = new double[9];
+        for (int i = 0; i < 3; i++) {
+            m[3 * i + sourceAxis[i]] = sign[i];
+        }
+        return m;
     }
 
     /**
@@ -81,6 +171,10 @@ public final class AxisMapping {
 
     /** Camera-frame component {@code cameraAxis} (0 x, 1 y, 2 z) of the source triple. */
     public double toCamera(int cameraAxis, double sx, double sy, double sz) {
+        if (matrix != null) {
+            int r = 3 * cameraAxis;
+            return matrix[r] * sx + matrix[r + 1] * sy + matrix[r + 2] * sz;
+        }
         int a = sourceAxis[cameraAxis];
         double v = a == 0 ? sx : a == 1 ? sy : sz;
         return sign[cameraAxis] * v;

@@ -1,0 +1,98 @@
+package io.github.imusteadicam.core.calibration;
+
+import io.github.imusteadicam.core.imu.AxisMapping;
+import java.util.Arrays;
+import java.util.Objects;
+
+/**
+ * The IMU's part of a camera calibration, in the core's units and frames.
+ *
+ * @param rotationImuToCamera row-major 3x3 rotation taking a vector in the IMU's axes (DV's, as the
+ *     gyro x/y/z of an AEDAT-4 file and the raw DAVIS words) to the camera frame: v_cam = R v_imu
+ * @param gyroBiasDegPerS the gyro's zero-rate offset in CAMERA axes x, y, z, deg/s (subtracted after
+ *     the rotation, as {@link io.github.imusteadicam.core.StabilizerConfig#setBiasDegPerS})
+ * @param imuTimeOffsetUs how late the IMU timestamps are, us, with the sign of
+ *     {@link io.github.imusteadicam.core.StabilizerConfig#setImuDelayUs}: the camera time of an IMU sample
+ *     is its timestamp minus this
+ */
+public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegPerS, long imuTimeOffsetUs) {
+    /** The DV IMU axes in the camera frame without a calibration (the DAVIS preset). */
+    private static final AxisMapping DV_AXES = AxisMapping.DV_AEDAT4;
+
+    public ImuCalibration {
+        String problem = AxisMapping.rotationProblem(rotationImuToCamera);
+        if (problem != null) {
+            throw new IllegalArgumentException("IMU-to-camera " + problem);
+        }
+        Objects.requireNonNull(gyroBiasDegPerS, "gyroBiasDegPerS");
+        if (gyroBiasDegPerS.length != 3 || !Double.isFinite(gyroBiasDegPerS[0]) || !Double.isFinite(gyroBiasDegPerS[1])
+                || !Double.isFinite(gyroBiasDegPerS[2])) {
+            throw new IllegalArgumentException("gyro bias needs 3 finite values, got " + Arrays.toString(gyroBiasDegPerS));
+        }
+        if (Math.abs(imuTimeOffsetUs) > 1_000_000) {
+            throw new IllegalArgumentException("IMU time offset must be within +-1 s, got " + imuTimeOffsetUs + " us");
+        }
+        rotationImuToCamera = rotationImuToCamera.clone();
+        gyroBiasDegPerS = gyroBiasDegPerS.clone();
+    }
+
+    @Override
+    public double[] rotationImuToCamera() {
+        return rotationImuToCamera.clone();
+    }
+
+    @Override
+    public double[] gyroBiasDegPerS() {
+        return gyroBiasDegPerS.clone();
+    }
+
+    /**
+     * The axis mapping for gyro triples in {@code sourceAxes} (the uncalibrated mapping of their source
+     * to the camera frame): R DV^T M_source, which is this rotation itself for DV's axes (AEDAT-4 and
+     * AEDAT-2 raw DAVIS words) and R diag(-1, 1, -1) for jAER's sign-corrected IMUSample.
+     */
+    public AxisMapping axisMappingFor(AxisMapping sourceAxes) {
+        double[] dv = DV_AXES.matrix();
+        double[] src = sourceAxes.matrix();
+        double[] sourceToDv = new double[9];
+        double[] m = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double s = 0;
+                for (int k = 0; k < 3; k++) {
+                    s += dv[3 * k + i] * src[3 * k + j]; // DV^T M_source
+                }
+                sourceToDv[3 * i + j] = s;
+            }
+        }
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double s = 0;
+                for (int k = 0; k < 3; k++) {
+                    s += rotationImuToCamera[3 * i + k] * sourceToDv[3 * k + j];
+                }
+                m[3 * i + j] = s;
+            }
+        }
+        return AxisMapping.ofRotation("CALIBRATION", m);
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof ImuCalibration other && Arrays.equals(rotationImuToCamera, other.rotationImuToCamera)
+                && Arrays.equals(gyroBiasDegPerS, other.gyroBiasDegPerS) && imuTimeOffsetUs == other.imuTimeOffsetUs;
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * (31 * Arrays.hashCode(rotationImuToCamera) + Arrays.hashCode(gyroBiasDegPerS))
+                + Long.hashCode(imuTimeOffsetUs);
+    }
+
+    @Override
+    public String toString() {
+        return String.format(java.util.Locale.ROOT, "IMU rotation %s, gyro bias (%.4f, %.4f, %.4f) deg/s (camera axes), "
+                + "IMU time offset %d us", Arrays.toString(rotationImuToCamera), gyroBiasDegPerS[0], gyroBiasDegPerS[1],
+                gyroBiasDegPerS[2], imuTimeOffsetUs);
+    }
+}
