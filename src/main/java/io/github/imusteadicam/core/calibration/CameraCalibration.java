@@ -65,12 +65,18 @@ public record CameraCalibration(Optional<String> cameraName, int widthPx, int he
         return new CameraGeometry(widthPx, heightPx, fxPx, fyPx, cxPx, cyPx);
     }
 
-    /** The parameters this calibration sets: always the intrinsics and the distortion, the IMU's when present. */
+    /** The parameters this calibration sets: always the intrinsics and the distortion, the IMU's it gives. */
     public Set<Parameter> parameters() {
         Set<Parameter> s = EnumSet.of(Parameter.FOCAL_LENGTH, Parameter.PRINCIPAL_POINT, Parameter.LENS_DISTORTION);
-        if (imu.isPresent()) {
-            s.addAll(EnumSet.of(Parameter.IMU_ROTATION, Parameter.GYRO_BIAS, Parameter.IMU_DELAY));
-        }
+        imu.ifPresent(i -> {
+            s.add(Parameter.IMU_ROTATION);
+            if (i.hasGyroBias()) {
+                s.add(Parameter.GYRO_BIAS);
+            }
+            if (i.hasTimeOffset()) {
+                s.add(Parameter.IMU_DELAY);
+            }
+        });
         return s;
     }
 
@@ -85,7 +91,8 @@ public record CameraCalibration(Optional<String> cameraName, int widthPx, int he
 
     /**
      * Sets in {@code config} the camera (intrinsics), the lens distortion and, when this calibration has
-     * an IMU part, the axis mapping, gyro bias and IMU delay; other settings are left alone.
+     * an IMU part, the axis mapping and the gyro bias and IMU delay it gives ({@link #parameters}); other
+     * settings are left alone.
      *
      * @param sourceAxes the mapping of the IMU source's axes to the camera frame without a calibration
      *     (the reader's preset); see {@link ImuCalibration#axisMappingFor}
@@ -99,10 +106,14 @@ public record CameraCalibration(Optional<String> cameraName, int widthPx, int he
         config.setCamera(geometry()).setLensDistortion(distortion);
         if (imu.isPresent()) {
             ImuCalibration i = imu.get();
-            double[] b = i.gyroBiasDegPerS();
-            config.setAxisMapping(i.axisMappingFor(sourceAxes))
-                    .setBiasDegPerS(b[0], b[1], b[2])
-                    .setImuDelayUs(i.imuTimeOffsetUs());
+            config.setAxisMapping(i.axisMappingFor(sourceAxes));
+            if (i.hasGyroBias()) {
+                double[] b = i.gyroBiasDegPerS();
+                config.setBiasDegPerS(b[0], b[1], b[2]);
+            }
+            if (i.hasTimeOffset()) {
+                config.setImuDelayUs(i.imuTimeOffsetUs());
+            }
         }
         return config;
     }

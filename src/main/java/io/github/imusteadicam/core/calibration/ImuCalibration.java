@@ -10,12 +10,13 @@ import java.util.Objects;
  * @param rotationImuToCamera row-major 3x3 rotation taking a vector in the IMU's axes (DV's, as the
  *     gyro x/y/z of an AEDAT-4 file and the raw DAVIS words) to the camera frame: v_cam = R v_imu
  * @param gyroBiasDegPerS the gyro's zero-rate offset in CAMERA axes x, y, z, deg/s (subtracted after
- *     the rotation, as {@link io.github.imusteadicam.core.StabilizerConfig#setBiasDegPerS})
+ *     the rotation, as {@link io.github.imusteadicam.core.StabilizerConfig#setBiasDegPerS}); null when
+ *     the calibration does not give one (DV's XML files have none)
  * @param imuTimeOffsetUs how late the IMU timestamps are, us, with the sign of
  *     {@link io.github.imusteadicam.core.StabilizerConfig#setImuDelayUs}: the camera time of an IMU sample
- *     is its timestamp minus this
+ *     is its timestamp minus this; null when the calibration does not give one
  */
-public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegPerS, long imuTimeOffsetUs) {
+public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegPerS, Long imuTimeOffsetUs) {
     /** The DV IMU axes in the camera frame without a calibration (the DAVIS preset). */
     private static final AxisMapping DV_AXES = AxisMapping.DV_AEDAT4;
 
@@ -24,16 +25,21 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
         if (problem != null) {
             throw new IllegalArgumentException("IMU-to-camera " + problem);
         }
-        Objects.requireNonNull(gyroBiasDegPerS, "gyroBiasDegPerS");
-        if (gyroBiasDegPerS.length != 3 || !Double.isFinite(gyroBiasDegPerS[0]) || !Double.isFinite(gyroBiasDegPerS[1])
-                || !Double.isFinite(gyroBiasDegPerS[2])) {
+        if (gyroBiasDegPerS != null && (gyroBiasDegPerS.length != 3 || !Double.isFinite(gyroBiasDegPerS[0]) || !Double.isFinite(gyroBiasDegPerS[1])
+                || !Double.isFinite(gyroBiasDegPerS[2]))) {
             throw new IllegalArgumentException("gyro bias needs 3 finite values, got " + Arrays.toString(gyroBiasDegPerS));
         }
-        if (Math.abs(imuTimeOffsetUs) > 1_000_000) {
+        if (imuTimeOffsetUs != null && Math.abs(imuTimeOffsetUs) > 1_000_000) {
             throw new IllegalArgumentException("IMU time offset must be within +-1 s, got " + imuTimeOffsetUs + " us");
         }
         rotationImuToCamera = rotationImuToCamera.clone();
-        gyroBiasDegPerS = gyroBiasDegPerS.clone();
+        gyroBiasDegPerS = gyroBiasDegPerS == null ? null : gyroBiasDegPerS.clone();
+    }
+
+    /** A complete IMU calibration: rotation, bias and time offset. */
+    public static ImuCalibration of(double[] rotationImuToCamera, double[] gyroBiasDegPerS, long imuTimeOffsetUs) {
+        return new ImuCalibration(rotationImuToCamera, Objects.requireNonNull(gyroBiasDegPerS, "gyroBiasDegPerS"),
+                imuTimeOffsetUs);
     }
 
     @Override
@@ -41,9 +47,18 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
         return rotationImuToCamera.clone();
     }
 
+    /** The bias in camera axes, deg/s (a copy), or null when not given. */
     @Override
     public double[] gyroBiasDegPerS() {
-        return gyroBiasDegPerS.clone();
+        return gyroBiasDegPerS == null ? null : gyroBiasDegPerS.clone();
+    }
+
+    public boolean hasGyroBias() {
+        return gyroBiasDegPerS != null;
+    }
+
+    public boolean hasTimeOffset() {
+        return imuTimeOffsetUs != null;
     }
 
     /**
@@ -80,19 +95,21 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
     @Override
     public boolean equals(Object o) {
         return o instanceof ImuCalibration other && Arrays.equals(rotationImuToCamera, other.rotationImuToCamera)
-                && Arrays.equals(gyroBiasDegPerS, other.gyroBiasDegPerS) && imuTimeOffsetUs == other.imuTimeOffsetUs;
+                && Arrays.equals(gyroBiasDegPerS, other.gyroBiasDegPerS)
+                && Objects.equals(imuTimeOffsetUs, other.imuTimeOffsetUs);
     }
 
     @Override
     public int hashCode() {
         return 31 * (31 * Arrays.hashCode(rotationImuToCamera) + Arrays.hashCode(gyroBiasDegPerS))
-                + Long.hashCode(imuTimeOffsetUs);
+                + Objects.hashCode(imuTimeOffsetUs);
     }
 
     @Override
     public String toString() {
-        return String.format(java.util.Locale.ROOT, "IMU rotation %s, gyro bias (%.4f, %.4f, %.4f) deg/s (camera axes), "
-                + "IMU time offset %d us", Arrays.toString(rotationImuToCamera), gyroBiasDegPerS[0], gyroBiasDegPerS[1],
-                gyroBiasDegPerS[2], imuTimeOffsetUs);
+        String bias = gyroBiasDegPerS == null ? "none" : String.format(java.util.Locale.ROOT,
+                "(%.4f, %.4f, %.4f) deg/s (camera axes)", gyroBiasDegPerS[0], gyroBiasDegPerS[1], gyroBiasDegPerS[2]);
+        return "IMU rotation " + Arrays.toString(rotationImuToCamera) + ", gyro bias " + bias + ", IMU time offset "
+                + (imuTimeOffsetUs == null ? "none" : imuTimeOffsetUs + " us");
     }
 }

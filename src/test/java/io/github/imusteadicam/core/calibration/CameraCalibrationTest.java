@@ -19,7 +19,7 @@ class CameraCalibrationTest {
 
     private static CameraCalibration fixtureLike() {
         return new CameraCalibration(Optional.of("DAVIS346_X"), 346, 260, 243.1, 243.4, 173.2, 129.8, LENS,
-                Optional.of(new ImuCalibration(SWAP, new double[] {0.5, -0.2, 0.1}, 1250)));
+                Optional.of(ImuCalibration.of(SWAP, new double[] {0.5, -0.2, 0.1}, 1250)));
     }
 
     @Test
@@ -68,7 +68,7 @@ class CameraCalibrationTest {
         assertTrue(AxisMapping.rotationProblem(new double[] {2, 0, 0, 0, 1, 0, 0, 0, 1}).contains("orthonormal"));
         assertNull(AxisMapping.rotationProblem(SWAP));
         assertThrows(IllegalArgumentException.class,
-                () -> new ImuCalibration(new double[] {1, 0, 0, 0, 1, 0, 0, 0, -1}, new double[3], 0));
+                () -> new ImuCalibration(new double[] {1, 0, 0, 0, 1, 0, 0, 0, -1}, new double[3], 0L));
     }
 
     @Test
