@@ -25,6 +25,9 @@
     <jogl.version>2.6.0</jogl.version>
     <jmh.version>1.37</jmh.version>
     <commons-compress.version>1.28.0</commons-compress.version>
+    <!-- DV calibration files (io/calibration). jAER ships gson 2.8.2 in lib/ and the plugin jar does not
+         bundle libraries, so io/calibration uses only API that 2.8.2 already has (JsonReader, TypeAdapter). -->
+    <gson.version>2.13.2</gson.version>
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
     <surefire.version>3.5.2</surefire.version>
     <!-- Packages of the jAER compile-time stand-in (src/jaer-api/java); never allowed into a jar. -->
@@ -59,6 +62,11 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-compress</artifactId>
       <version>${commons-compress.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>com.google.code.gson</groupId>
+      <artifactId>gson</artifactId>
+      <version>${gson.version}</version>
     </dependency>
     <dependency>
       <groupId>org.usb4java</groupId>

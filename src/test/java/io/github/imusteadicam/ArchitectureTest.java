@@ -58,7 +58,7 @@ class ArchitectureTest {
     @Test
     void ioDoesNotReachIntoEdgesAboveIt() throws IOException {
         assertEquals(List.of(), violations("io", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",
-                "com.google.flatbuffers", "net.jpountz", "com.github.luben")));
+                "com.google.flatbuffers", "net.jpountz", "com.github.luben", "com.google.gson")));
     }
 
     @Test

@@ -5,9 +5,6 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
-import javax.xml.XMLConstants;
-import javax.xml.parsers.DocumentBuilder;
-import javax.xml.parsers.DocumentBuilderFactory;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.Node;
@@ -26,14 +23,8 @@ final class Aedat4InfoNode {
     static List<Aedat4Stream> parse(String xml) throws Aedat4DataException {
         Document doc;
         try {
-            DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();
             // the XML comes from a file: no DTDs, no external entities
-            f.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
-            f.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
-            f.setExpandEntityReferences(false);
-            DocumentBuilder b = f.newDocumentBuilder();
-            b.setErrorHandler(null);
-            doc = b.parse(new InputSource(new StringReader(xml.trim())));
+            doc = SafeXml.documentBuilder().parse(new InputSource(new StringReader(xml.trim())));
         } catch (Exception e) {
             throw new Aedat4DataException("the stream description XML does not parse: " + e.getMessage(), e);
         }

@@ -1,0 +1,33 @@
+package io.github.imusteadicam.io.calibration;
+
+import io.github.imusteadicam.core.calibration.CameraCalibration;
+
+/**
+ * A calibration read from a DV file, with where it came from, so that later refusals (another sensor
+ * size) can name the file and the field.
+ *
+ * @param source the file's path (or the name given to {@link DvCalibrationFiles#parse})
+ * @param format JSON (dv-processing CalibrationSet 2.0) or XML (DV's older OpenCV-storage file)
+ * @param cameraField the path of the camera the calibration was taken from, e.g. {@code cameras.C0}
+ * @param calibration the values, in the core's units and frames
+ */
+public record DvCalibrationFile(String source, Format format, String cameraField, CameraCalibration calibration) {
+    public enum Format { JSON, XML }
+
+    /** The field that holds the array size. */
+    public String resolutionField() {
+        return format == Format.JSON ? cameraField + ".resolution" : cameraField + ".image_width/image_height";
+    }
+
+    /**
+     * Refuses a calibration made for another array size than the recording's.
+     *
+     * @throws CalibrationFileException naming the file, the resolution field and both sizes
+     */
+    public void requireSensorSize(int widthPx, int heightPx) throws CalibrationFileException {
+        String mismatch = calibration.sizeMismatch(widthPx, heightPx);
+        if (mismatch != null) {
+            throw new CalibrationFileException(source, resolutionField(), mismatch);
+        }
+    }
+}
