@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Interoperability check against iniVation's reference library: our writer's AEDAT-4 files must read
-# back in dv-processing 2.0.4 (Python bindings) exactly as in our reader. Needs python3 with venv, JDK 17,
+# back in dv-processing 2.0.4 (Python bindings) exactly as in our reader, and the calibration files (ours,
+# DV's fixture, our XML fixture) must give dv-processing the values our reader finds. Needs python3 with venv, JDK 17,
 # Maven, and ../shared/data beside the project. Fails on any difference.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,5 +18,7 @@ fi
 mvn -q -B test-compile dependency:build-classpath -Dmdep.outputFile="$OUT/classpath.txt" -Dmdep.includeScope=test
 java -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
     io.github.imusteadicam.io.Aedat4InteropExport "$OUT"
+java -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
+    io.github.imusteadicam.io.calibration.CalibrationInteropExport "$OUT"
 
 "$VENV/bin/python" tools/check_dv_processing.py "$OUT"/*.json

@@ -2,6 +2,9 @@
 """Reads an AEDAT-4 file with dv-processing (dv.io.MonoCameraRecording) and compares every event, IMU
 sample and trigger with what our Java reader wrote next to it (see Aedat4InteropExport). Frames are
 compared with dv-processing's reading of the reference (original) file when the JSON names one.
+An EXPECTED.json with "kind": "calibration" (CalibrationInteropExport) lists calibration files, ours
+among them: each is loaded with dv.camera.CalibrationSet.LoadFromFile and must give the values our
+reader found, converted here from dv-processing's units and frames into ours.
 
 usage: check_dv_processing.py EXPECTED.json [EXPECTED.json ...]    exit status 1 on any difference
 """
@@ -31,9 +34,72 @@ def first_difference(a, b):
     return int(idx[0]) if len(idx) else -1
 
 
+def close(a, b, rel=1e-6, abs_=1e-9):
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    return a.shape == b.shape and bool(np.all(np.abs(a - b) <= abs_ + rel * np.abs(b)))
+
+
+def check_calibration_file(e):
+    """dv-processing's view of one calibration file against ours (bias: camera axes, deg/s)."""
+    problems = []
+    cs = dv.camera.CalibrationSet.LoadFromFile(e["path"])
+    cam = cs.getCameraCalibration("C0")
+    if cam is None:
+        return [f"{e['path']}: dv-processing finds no camera C0"]
+    # dv-processing keeps float32; ours are doubles: compare to float precision
+    if cam.name != e["name"]:
+        problems.append(f"name {cam.name!r}, ours {e['name']!r}")
+    if tuple(cam.resolution) != tuple(e["resolution"]):
+        problems.append(f"resolution {tuple(cam.resolution)}, ours {tuple(e['resolution'])}")
+    for field, got in (("focalLength", cam.focalLength), ("principalPoint", cam.principalPoint)):
+        if not close(tuple(got), e[field]):
+            problems.append(f"{field} {tuple(got)}, ours {e[field]}")
+    dist = list(cam.distortion) + [0.0] * (5 - len(cam.distortion))
+    if str(cam.distortionModel) != "DistortionModel.RADIAL_TANGENTIAL" or not close(dist, e["distortion"], abs_=1e-9):
+        problems.append(f"distortion {cam.distortionModel} {dist}, ours {e['distortion']}")
+    imu = cs.getImuCalibration("S0")
+    if ("rotationImuToCamera" in e) != (imu is not None):
+        problems.append(f"IMU calibration: dv-processing {'has' if imu is not None else 'has none'}, ours differs")
+    elif imu is not None:
+        t = np.asarray(imu.transformationToC0.getTransform(), dtype=np.float64)
+        r = t[:3, :3]
+        if e["format"] == "XML":
+            # dv-processing 2.0.4 returns the transpose of an XML file's transformation_cam_imu (docs/calibration.md)
+            r = r.T
+        if not close(r.ravel(), e["rotationImuToCamera"], abs_=1e-6):
+            problems.append(f"IMU-to-camera rotation {r.ravel().tolist()}, ours {e['rotationImuToCamera']}")
+        if "gyroBiasCameraDegPerS" in e:
+            # omegaOffsetAvg: rad/s in the IMU's axes; ours: deg/s in the camera's, after p_cam = R p_imu
+            bias = np.degrees(r @ np.asarray(imu.omegaOffsetAvg, dtype=np.float64))
+            if not close(bias, e["gyroBiasCameraDegPerS"], rel=1e-6, abs_=1e-6):
+                problems.append(f"gyro bias R*omegaOffsetAvg = {bias.tolist()} deg/s, ours {e['gyroBiasCameraDegPerS']}")
+        # t_correct = t_imu - timeOffsetMicros, and ours: camera time = t_imu - imuDelayUs
+        if imu.timeOffsetMicros != e["imuDelayUs"]:
+            problems.append(f"timeOffsetMicros {imu.timeOffsetMicros}, our IMU delay {e['imuDelayUs']} us")
+    return problems
+
+
+def check_calibrations(exp):
+    ok = True
+    for e in exp["files"]:
+        problems = check_calibration_file(e)
+        summary = f"calibration {e['format']}, camera {e['name']!r} {e['resolution'][0]}x{e['resolution'][1]}"
+        if problems:
+            print(f"FAIL {e['path']}: {summary}")
+            for p in problems:
+                print("   ", p)
+            ok = False
+        else:
+            print(f"OK   {e['path']}: {summary}, same values")
+    return ok
+
+
 def check(expected_path):
     with open(expected_path) as f:
         exp = json.load(f)
+    if exp.get("kind") == "calibration":
+        return check_calibrations(exp)
     problems = []
     rec = dv.io.MonoCameraRecording(exp["aedat"])
     name = rec.getCameraName()

@@ -17,10 +17,15 @@ import org.w3c.dom.Node;
  * CalibrationSet::LoadFromFile reads it: either one camera at the root (v1: camera_matrix,
  * distortion_coefficients, image_width, image_height), or {@code <type>camera</type>} with one element
  * per camera named after it (v2). A one-camera file may carry DV's IMU calibration at the root:
- * {@code time_offset_cam_imu} (seconds) and {@code transformation_cam_imu} (4x4, IMU to camera). These
- * files hold no gyro bias.
+ * {@code time_offset_cam_imu} (seconds; one version of DV's IMU calibration module names it
+ * {@code time_offset_cam_imu__t_imu_equals_t_cam_plus_shift}) and {@code transformation_cam_imu} (4x4,
+ * T_cam_imu, written with cv::eigen2cv: row-major as it reads, IMU to camera). These files hold no gyro
+ * bias. dv-processing 2.0.4's loader returns the transpose of that matrix (docs/calibration.md).
  */
 final class DvCalibrationXml {
+    /** The time offset's name in one version of DV's IMU calibration module (Kalibr's t_imu = t_cam + shift). */
+    private static final String OFFSET_KALIBR_NAME = "time_offset_cam_imu__t_imu_equals_t_cam_plus_shift";
+
     private DvCalibrationXml() {}
 
     static DvCalibrationFile parse(byte[] content, String source, String cameraName) throws CalibrationFileException {
@@ -77,7 +82,8 @@ final class DvCalibrationXml {
         CameraCalibration cal = new CameraCalibration(Optional.ofNullable(name), w, h, k[0], k[4], k[2], k[5], lens,
                 Optional.empty());
 
-        Element offset = child(root, "time_offset_cam_imu");
+        String offsetName = child(root, "time_offset_cam_imu") != null ? "time_offset_cam_imu" : OFFSET_KALIBR_NAME;
+        Element offset = child(root, offsetName);
         Element transform = child(root, "transformation_cam_imu");
         if (offset != null || transform != null) {
             if (offset == null || transform == null) {
@@ -88,9 +94,9 @@ final class DvCalibrationXml {
                 throw f.error(rootField + ".transformation_cam_imu", "an IMU calibration in a file of "
                         + cameras.size() + " cameras (it belongs to a one-camera file)");
             }
-            double seconds = f.decimal(offset.getTextContent(), rootField + ".time_offset_cam_imu");
+            double seconds = f.decimal(offset.getTextContent(), rootField + "." + offsetName);
             if (Math.abs(seconds) > 1) {
-                throw f.error(rootField + ".time_offset_cam_imu", "must be within +-1 s, got " + seconds + " s");
+                throw f.error(rootField + "." + offsetName, "must be within +-1 s, got " + seconds + " s");
             }
             double[] t = matrix(root, "transformation_cam_imu", rootField, f);
             if (t.length != 16) {
