@@ -12,6 +12,7 @@ import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.EventWarper;
 import io.github.imusteadicam.core.warp.Homography;
+import io.github.imusteadicam.core.warp.LensWarp;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.Rounding;
 import io.github.imusteadicam.core.warp.TransformSegment;
@@ -40,6 +41,9 @@ public final class Stabilizer {
     private final TransformSegment piece = new TransformSegment();
     private final float[] projectiveU = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
+    /** The lens warp (null for the pinhole camera) and the piece's rows for it. */
+    private LensWarp lens;
+    private final float[] lensRows = new float[9];
     private final StabilizerStats stats = new StabilizerStats();
 
     /**
@@ -82,6 +86,14 @@ public final class Stabilizer {
         this.camera = c.camera();
         this.model = c.warpModel();
         this.axes = c.axisMapping();
+        if (!c.lensDistortion().isNone() && c.rounding() == Rounding.TRUNCATE) {
+            throw new IllegalArgumentException("truncation (jAER's rounding, for comparisons) is pinhole only: "
+                    + "give no lens distortion with it");
+        }
+        // the tables are built once per calibration: keep them while camera and lens stay the same
+        if (lens == null || !lens.matches(camera, c.lensDistortion())) {
+            this.lens = LensWarp.of(camera, c.lensDistortion());
+        }
         double[] b = c.biasDegPerS();
         System.arraycopy(b, 0, biasDegPerS, 0, 3);
         if (orientation != null) {
@@ -89,7 +101,12 @@ public final class Stabilizer {
         }
         this.orientation = new RelaxedOrientation(c.integration(),
                 new HighPassRelaxation(c.tauPanTiltMs(), c.tauRollMs()), new SaccadeReset(c.resetLimitDeg()));
-        this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs(), camera.widthPx(), camera.heightPx());
+        if (lens == null) {
+            this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs(), camera.widthPx(), camera.heightPx());
+        } else {
+            float[] r = lens.idealBounds();
+            this.track = new TransformTrack(c.trackCapacity(), c.maxExtrapolationUs(), r[0], r[1], r[2], r[3]);
+        }
         reset();
     }
 
@@ -350,10 +367,16 @@ public final class Stabilizer {
                 j++;
             }
             if (mode == MODE_SUBPIXEL) {
-                EventWarper.warpSubPixel(ts, in.xPx, in.yPx, i, j, segment, subX, subY);
+                if (lens != null) {
+                    lens.warpSubPixel(ts, in.xPx, in.yPx, i, j, segment, subX, subY);
+                } else {
+                    EventWarper.warpSubPixel(ts, in.xPx, in.yPx, i, j, segment, subX, subY);
+                }
             } else {
                 count(segment.kind, j - i);
-                if (truncate) {
+                if (lens != null) {
+                    lens.warp(in.xPx, in.yPx, i, j, run.c, outX, outY, lensRows, projectiveU, projectiveV);
+                } else if (truncate) {
                     EventWarper.warpTruncated(in.xPx, in.yPx, i, j, run.c, outX, outY);
                 } else if (affine) {
                     EventWarper.warpAffine(in.xPx, in.yPx, i, j, run.c, outX, outY);
@@ -428,7 +451,7 @@ public final class Stabilizer {
         eventSegmentValid = true;
         eventPieceKind = eventSegment.kind;
         eventWarp.set(eventPiece, model == WarpModel.PAPER, config.rounding() == Rounding.TRUNCATE,
-                camera.widthPx(), camera.heightPx());
+                camera.widthPx(), camera.heightPx(), lens);
     }
 
     /** Adds the current event piece's events to the counts. */

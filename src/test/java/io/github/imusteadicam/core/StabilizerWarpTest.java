@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.ConstantWarp;
@@ -16,6 +17,9 @@ import org.junit.jupiter.api.Test;
 
 class StabilizerWarpTest {
     private static final CameraGeometry CAM = SensorPreset.DAVIS240.withLens(6.0);
+    /** The pinhole camera and the DV fixture's lens (k1 = -0.35). */
+    private static final LensDistortion[] LENSES = {LensDistortion.NONE,
+        new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0)};
 
     private static StabilizerConfig exact() {
         return new StabilizerConfig(CAM).setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY);
@@ -170,10 +174,11 @@ class StabilizerWarpTest {
 
     @Test
     void roundedOutputIsTheRoundedPerEventInterpolationWithinTheTimingErrorBound() {
+        for (LensDistortion lens : LENSES) {
         for (WarpModel model : WarpModel.values()) {
             for (double maxErr : new double[] {0.01, 0.05, 0.2}) {
                 Stabilizer st = new Stabilizer(exact().setWarpModel(model).setMaxTimingErrorPx(maxErr)
-                        .setOffArrayPolicy(OffArrayPolicy.FLAG));
+                        .setOffArrayPolicy(OffArrayPolicy.FLAG).setLensDistortion(lens));
                 // A fast shake: 200 deg/s pan at 7 Hz, tilt and roll.
                 for (long t = 0; t <= 200_000; t += 1000) {
                     double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
@@ -191,27 +196,41 @@ class StabilizerWarpTest {
                 st.warpInPlace(b);
                 int differ = 0;
                 for (int i = 0; i < n; i++) {
+                    if (Float.isNaN(sx[i])) {
+                        assertTrue(b.flags[i] != 0, lens + " " + model + " event " + i + ": off the lens model but on the array");
+                        continue;
+                    }
+                    int rx = (int) Math.floor(sx[i] + 0.5);
+                    int ry = (int) Math.floor(sy[i] + 0.5);
+                    if (!lens.isNone() && b.flags[i] != 0 && !CAM.contains(rx, ry)) {
+                        continue; // off the array both ways (through a lens, far points get no coordinates)
+                    }
                     if (b.xPx[i] != (int) Math.floor(sx[i] + 0.5) || b.yPx[i] != (int) Math.floor(sy[i] + 0.5)) {
                         differ++;
                         double fx = Math.abs(sx[i] - Math.floor(sx[i]) - 0.5);
                         double fy = Math.abs(sy[i] - Math.floor(sy[i]) - 0.5);
                         assertTrue(Math.min(fx, fy) <= maxErr + 1e-3,
-                                model + " event " + i + " differs but is " + Math.min(fx, fy) + " px from a rounding boundary");
+                                lens + " " + model + " " + maxErr + " event " + i + " (" + b.xPx[i] + "," + b.yPx[i] + " vs " + sx[i] + "," + sy[i] + ") differs but is " + Math.min(fx, fy) + " px from a rounding boundary");
                     }
                 }
                 // Only events within maxErr of a pixel boundary can round differently: at most about 4 maxErr of them.
-                assertTrue(differ <= 4 * maxErr * n + 10, model + " " + maxErr + ": " + differ + " differ");
+                assertTrue(differ <= 4 * maxErr * n + 10, lens + " " + model + " " + maxErr + ": " + differ + " differ");
             }
+        }
         }
     }
 
     @Test
     void singleEventWarpGivesTheBatchWarpsPixelsAndCounts() {
+        for (LensDistortion lens : LENSES) {
         for (WarpModel model : WarpModel.values()) {
             for (Rounding rounding : Rounding.values()) {
                 for (EventTiming timing : EventTiming.values()) {
+                    if (rounding == Rounding.TRUNCATE && !lens.isNone()) {
+                        continue; // truncation is pinhole only
+                    }
                     StabilizerConfig cfg = exact().setWarpModel(model).setRounding(rounding).setTiming(timing)
-                            .setOffArrayPolicy(OffArrayPolicy.FLAG);
+                            .setOffArrayPolicy(OffArrayPolicy.FLAG).setLensDistortion(lens);
                     Stabilizer batchSt = shaken(cfg);
                     Stabilizer eventSt = shaken(cfg);
                     Random rnd = new Random(3);
@@ -240,7 +259,7 @@ class StabilizerWarpTest {
                         }
                         pieceN++;
                         int p = w.map(x0[i], y0[i]);
-                        String what = model + " " + rounding + " " + timing + " event " + i;
+                        String what = lens + " " + model + " " + rounding + " " + timing + " event " + i;
                         if (p == ConstantWarp.OFF_ARRAY) {
                             off++;
                             pieceOff++;
@@ -258,6 +277,7 @@ class StabilizerWarpTest {
                     assertEquals(a.toString(), e.toString());
                 }
             }
+        }
         }
     }
 

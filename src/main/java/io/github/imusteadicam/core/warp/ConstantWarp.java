@@ -18,6 +18,10 @@ public final class ConstantWarp {
     private boolean truncated;
     private int k0, k1, k2, k3, k4, k5;
     private float c0, c1, c2, c3, c4, c5, c6, c7, c8;
+    /** The lens warp (null: pinhole), its rows for this piece and its output. */
+    private LensWarp lens;
+    private final float[] lensRows = new float[9];
+    private final int[] lensOut = new int[2];
     private long startUs = Long.MAX_VALUE;
     private long endUs = Long.MIN_VALUE;
     private int wMax;
@@ -25,7 +29,16 @@ public final class ConstantWarp {
 
     /** Takes the coefficients of {@code piece} (a constant piece from {@link TransformSegment#narrowTo}). */
     public void set(TransformSegment piece, boolean affine, boolean truncate, int widthPx, int heightPx) {
+        set(piece, affine, truncate, widthPx, heightPx, null);
+    }
+
+    /** As {@link #set(TransformSegment, boolean, boolean, int, int)}, through {@code lens} when not null. */
+    public void set(TransformSegment piece, boolean affine, boolean truncate, int widthPx, int heightPx, LensWarp lens) {
         final float[] c = piece.c;
+        this.lens = lens;
+        if (lens != null) {
+            lens.normalizedRows(c, lensRows);
+        }
         startUs = piece.startUs;
         endUs = piece.endUs;
         wMax = widthPx - 1;
@@ -41,7 +54,7 @@ public final class ConstantWarp {
         c8 = c[8];
         truncated = truncate;
         fixedPoint = affine && EventWarper.fitsFixedPoint(c);
-        rare = truncate || (affine && !fixedPoint);
+        rare = truncate || (affine && !fixedPoint) || lens != null;
         if (fixedPoint) {
             k0 = EventWarper.fixed(c[0]);
             k1 = EventWarper.fixed(c[1]);
@@ -92,8 +105,12 @@ public final class ConstantWarp {
         return pack(u, v);
     }
 
-    /** As {@link EventWarper#warpTruncated}, or the float loop of {@link EventWarper#warpAffine}. */
+    /** As {@link LensWarp#warp}, {@link EventWarper#warpTruncated}, or the float loop of {@link EventWarper#warpAffine}. */
     private int mapRare(int xPx, int yPx) {
+        if (lens != null) {
+            lens.map(xPx, yPx, lensRows, lensOut);
+            return pack(lensOut[0], lensOut[1]);
+        }
         float x = xPx;
         float y = yPx;
         if (truncated) {

@@ -122,15 +122,18 @@ public final class TransformSegment {
         return k >= m ? endUs : startUs + (long) (k * step);
     }
 
-    /** Sets {@link #changePx} from the coefficients, for the array {@code widthPx} x {@code heightPx}. */
-    void measureChange(int widthPx, int heightPx) {
+    /**
+     * Sets {@link #changePx} from the coefficients, at the corners of the rectangle [minX, maxX] x
+     * [minY, maxY] of input points (px): the array, or the ideal positions of its pixels behind a lens.
+     */
+    void measureChange(float minXPx, float minYPx, float maxXPx, float maxYPx) {
         float aEnd = (float) ((endUs - startUs) * (double) invSpanPerUs);
         float aStart = (float) ((startUs - originUs) * (double) invSpanPerUs);
         aEnd += aStart;
         float worst = 0;
         for (int corner = 0; corner < 4; corner++) {
-            float x = (corner & 1) == 0 ? 0 : widthPx - 1;
-            float y = (corner & 2) == 0 ? 0 : heightPx - 1;
+            float x = (corner & 1) == 0 ? minXPx : maxXPx;
+            float y = (corner & 2) == 0 ? minYPx : maxYPx;
             float dx = map(0, x, y, aEnd) - map(0, x, y, aStart);
             float dy = map(3, x, y, aEnd) - map(3, x, y, aStart);
             worst = Math.max(worst, (float) Math.sqrt(dx * dx + dy * dy));

@@ -22,12 +22,25 @@ public final class TransformTrack {
     private int count;
     private long maxExtrapolationUs;
     private int cursor;
-    private final int widthPx;
-    private final int heightPx;
+    /** The rectangle of input points whose motion bounds a piece's timing error (px). */
+    private final float minXPx;
+    private final float minYPx;
+    private final float maxXPx;
+    private final float maxYPx;
 
     public TransformTrack(int capacity, long maxExtrapolationUs, int widthPx, int heightPx) {
-        this.widthPx = widthPx;
-        this.heightPx = heightPx;
+        this(capacity, maxExtrapolationUs, 0, 0, widthPx - 1, heightPx - 1);
+    }
+
+    /**
+     * A track whose pieces bound the timing error at the corners of [minX, maxX] x [minY, maxY] (px): for
+     * a lens, the ideal positions of the array's pixels ({@link LensWarp#idealBounds}).
+     */
+    public TransformTrack(int capacity, long maxExtrapolationUs, float minXPx, float minYPx, float maxXPx, float maxYPx) {
+        this.minXPx = minXPx;
+        this.minYPx = minYPx;
+        this.maxXPx = maxXPx;
+        this.maxYPx = maxYPx;
         if (capacity < 2) {
             throw new IllegalArgumentException("track capacity must be >= 2, got " + capacity);
         }
@@ -130,7 +143,7 @@ public final class TransformTrack {
         seg.invSpanPerUs = (float) (1.0 / (seg.endUs - seg.startUs));
         System.arraycopy(knotH, slot * S, seg.c, 0, S);
         System.arraycopy(intervalD, slot * S, seg.d, 0, S);
-        seg.measureChange(widthPx, heightPx);
+        seg.measureChange(minXPx, minYPx, maxXPx, maxYPx);
     }
 
     /** The newest knot's homography, held over all time: the jAER Steadicam's timing. */
@@ -160,7 +173,7 @@ public final class TransformTrack {
             seg.invSpanPerUs = inv;
             System.arraycopy(knotH, newest * S, seg.c, 0, S);
             System.arraycopy(intervalD, prev * S, seg.d, 0, S);
-            seg.measureChange(widthPx, heightPx);
+            seg.measureChange(minXPx, minYPx, maxXPx, maxYPx);
         } else {
             // Held at the extrapolation limit.
             float a = (float) ((double) maxExtrapolationUs / spanUs);
