@@ -1,12 +1,17 @@
 package io.github.imusteadicam.sim;
 
 /**
- * Pinhole intrinsics of the simulated sensor, no lens distortion.
+ * Intrinsics of the simulated sensor: a pinhole, optionally behind a radial-tangential lens
+ * ({@link #withRadialTangential}; OpenCV's model, written out here so that the simulator shares no lens
+ * code with the core).
  *
  * <p>Camera frame: x right, y down, z forward (out of the lens), right-handed. Pixel (u, v): u to the
  * right, v down, (0, 0) the top-left pixel, pixel centres at integer coordinates (pixel i covers
  * [i - 0.5, i + 0.5)). Projection: {@code u = fx * X / Z + cx}, {@code v = fy * Y / Z + cy}.
  * The default principal point is the array centre, {@code cx = (W - 1) / 2}, {@code cy = (H - 1) / 2}.
+ * With a lens, the pinhole point (x, y) = (X/Z, Y/Z) is seen at the distorted point
+ * {@code x (1 + k1 r^2 + k2 r^4 + k3 r^6) + 2 p1 x y + p2 (r^2 + 2 x^2)} (and the same for y with p1, p2
+ * swapped), r^2 = x^2 + y^2, before {@code u = fx xd + cx}.
  */
 public final class CameraModel {
     /** DAVIS240 and DAVIS346 pixel pitch. */
@@ -20,8 +25,19 @@ public final class CameraModel {
     private final double fyPx;
     private final double cxPx;
     private final double cyPx;
+    /** Lens coefficients k1, k2, p1, p2, k3; all zero for the pinhole. */
+    private final double k1;
+    private final double k2;
+    private final double p1;
+    private final double p2;
+    private final double k3;
 
     public CameraModel(int widthPx, int heightPx, double fxPx, double fyPx, double cxPx, double cyPx) {
+        this(widthPx, heightPx, fxPx, fyPx, cxPx, cyPx, 0, 0, 0, 0, 0);
+    }
+
+    private CameraModel(int widthPx, int heightPx, double fxPx, double fyPx, double cxPx, double cyPx,
+                        double k1, double k2, double p1, double p2, double k3) {
         if (widthPx <= 0 || heightPx <= 0) {
             throw new IllegalArgumentException("camera size must be positive, got " + widthPx + "x" + heightPx);
         }
@@ -34,6 +50,26 @@ public final class CameraModel {
         this.fyPx = fyPx;
         this.cxPx = cxPx;
         this.cyPx = cyPx;
+        this.k1 = k1;
+        this.k2 = k2;
+        this.p1 = p1;
+        this.p2 = p2;
+        this.k3 = k3;
+    }
+
+    /** This camera behind a radial-tangential lens (OpenCV's k1, k2, p1, p2, k3). */
+    public CameraModel withRadialTangential(double k1, double k2, double p1, double p2, double k3) {
+        return new CameraModel(widthPx, heightPx, fxPx, fyPx, cxPx, cyPx, k1, k2, p1, p2, k3);
+    }
+
+    /** True when the lens distorts (any coefficient non-zero). */
+    public boolean hasLensDistortion() {
+        return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0;
+    }
+
+    /** The lens coefficients {k1, k2, p1, p2, k3}. */
+    public double[] lensCoefficients() {
+        return new double[] {k1, k2, p1, p2, k3};
     }
 
     /** Square pixels, centred principal point, {@code fx = fy = focal / pitch}. */
@@ -80,11 +116,40 @@ public final class CameraModel {
         return cyPx;
     }
 
-    /** The bearing K^-1 (u, v, 1) (not normalised: z = 1) into {@code out[0..2]}. */
+    /**
+     * The bearing of pixel (u, v) (not normalised: z = 1) into {@code out[0..2]}: K^-1 (u, v, 1) for the
+     * pinhole; behind a lens, the pinhole point that the lens maps to it, found by fixed-point iteration
+     * x = (xd - tangential(x)) / radial(x) (NaN if that does not converge).
+     */
     public void bearing(double uPx, double vPx, double[] out) {
-        out[0] = (uPx - cxPx) / fxPx;
-        out[1] = (vPx - cyPx) / fyPx;
+        double xd = (uPx - cxPx) / fxPx;
+        double yd = (vPx - cyPx) / fyPx;
         out[2] = 1;
+        if (!hasLensDistortion()) {
+            out[0] = xd;
+            out[1] = yd;
+            return;
+        }
+        double x = xd;
+        double y = yd;
+        for (int it = 0; it < 500; it++) {
+            double r2 = x * x + y * y;
+            double radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
+            double tx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
+            double ty = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
+            double nx = (xd - tx) / radial;
+            double ny = (yd - ty) / radial;
+            boolean done = Math.abs(nx - x) + Math.abs(ny - y) < 1e-13;
+            x = nx;
+            y = ny;
+            if (done) {
+                out[0] = x;
+                out[1] = y;
+                return;
+            }
+        }
+        out[0] = Double.NaN;
+        out[1] = Double.NaN;
     }
 
     /**
@@ -97,8 +162,18 @@ public final class CameraModel {
             out[1] = Double.NaN;
             return;
         }
-        out[0] = fxPx * x / z + cxPx;
-        out[1] = fyPx * y / z + cyPx;
+        double xn = x / z;
+        double yn = y / z;
+        if (hasLensDistortion()) {
+            double r2 = xn * xn + yn * yn;
+            double radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
+            double xd = xn * radial + 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
+            double yd = yn * radial + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
+            xn = xd;
+            yn = yd;
+        }
+        out[0] = fxPx * xn + cxPx;
+        out[1] = fyPx * yn + cyPx;
     }
 
     /**
@@ -114,7 +189,8 @@ public final class CameraModel {
 
     @Override
     public String toString() {
-        return String.format("CameraModel[%dx%d, fx=%.3f, fy=%.3f, cx=%.3f, cy=%.3f]",
-                widthPx, heightPx, fxPx, fyPx, cxPx, cyPx);
+        return String.format("CameraModel[%dx%d, fx=%.3f, fy=%.3f, cx=%.3f, cy=%.3f%s]",
+                widthPx, heightPx, fxPx, fyPx, cxPx, cyPx, hasLensDistortion() ? String.format(
+                        ", k1=%.4f, k2=%.4f, p1=%.5f, p2=%.5f, k3=%.4f", k1, k2, p1, p2, k3) : "");
     }
 }

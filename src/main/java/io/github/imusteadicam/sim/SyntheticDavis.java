@@ -106,6 +106,9 @@ public final class SyntheticDavis {
         /** Bearings K^-1 (u, v, 1) of every sample point; z is 1. */
         private final double[] bearingX;
         private final double[] bearingY;
+        /** Behind a lens: the bearing of every pixel centre, for the ground truth (null for the pinhole). */
+        private final double[] pixelBearingX;
+        private final double[] pixelBearingY;
         private final double[] intensityPrev;
         private final double[] logPrev;
         private final double[] logRef;
@@ -153,6 +156,18 @@ public final class SyntheticDavis {
                     bearingX[i * samplesPerPixel + s] = b[0];
                     bearingY[i * samplesPerPixel + s] = b[1];
                 }
+            }
+            if (camera.hasLensDistortion()) {
+                pixelBearingX = new double[pixels];
+                pixelBearingY = new double[pixels];
+                for (int i = 0; i < pixels; i++) {
+                    camera.bearing(i % width, i / width, b);
+                    pixelBearingX[i] = b[0];
+                    pixelBearingY[i] = b[1];
+                }
+            } else {
+                pixelBearingX = null;
+                pixelBearingY = null;
             }
             intensityPrev = new double[pixels];
             logPrev = new double[pixels];
@@ -392,7 +407,12 @@ public final class SyntheticDavis {
                     lastTs = outTs[j];
                     motion.orientation((lastTs - t0Us) * 1e-6, truthRotation);
                 }
-                GroundTruth.stabilizedPositionPx(camera, truthRotation, outX[j], outY[j], truth);
+                if (pixelBearingX != null) {
+                    int p = outY[j] * width + outX[j];
+                    GroundTruth.fromBearing(camera, truthRotation, pixelBearingX[p], pixelBearingY[p], truth);
+                } else {
+                    GroundTruth.stabilizedPositionPx(camera, truthRotation, outX[j], outY[j], truth);
+                }
                 chunk.truthXPx[j] = truth[0];
                 chunk.truthYPx[j] = truth[1];
             }
