@@ -3,6 +3,7 @@ package io.github.imusteadicam.bench;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
@@ -33,7 +34,8 @@ import org.openjdk.jmh.annotations.Warmup;
  * cross, camera shaken at 7 Hz with 200 deg/s peak; 1 M events take about 3.3 s), and {@code uniform},
  * 1 M events in 1 s at uniformly random pixels under the same kind of shake, where about 8 % of the
  * events leave the array (the worst case for the bounds pass). The coordinates are restored before
- * each call, outside the timing.
+ * each call, outside the timing. {@code lens=dv} puts the DV fixture's lens in front (undistort by table,
+ * warp, distort again).
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
@@ -56,6 +58,10 @@ public class WarpBenchmark {
     @Param({"fig5", "uniform"})
     public String events;
 
+    /** {@code none}: the pinhole camera; {@code dv}: the DV fixture's lens (k1 = -0.35), through LensWarp. */
+    @Param({"none", "dv"})
+    public String lens;
+
     private Stabilizer stabilizer;
     private EventBatch batch;
     private int[] pristineX;
@@ -69,7 +75,9 @@ public class WarpBenchmark {
                 .setIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
                 .setTiming(EventTiming.valueOf(timing))
                 .setOffArrayPolicy(OffArrayPolicy.FLAG)
-                .setMaxTimingErrorPx(maxTimingErrorPx);
+                .setMaxTimingErrorPx(maxTimingErrorPx)
+                .setLensDistortion(lens.equals("dv") ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0)
+                        : LensDistortion.NONE);
         stabilizer = new Stabilizer(cfg);
         if (events.equals("fig5")) {
             SimulatedRecording rec = SimulationPresets.paperFig5Shake(42, 3_600_000).collect();

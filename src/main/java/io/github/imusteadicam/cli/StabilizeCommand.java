@@ -93,6 +93,7 @@ public final class StabilizeCommand implements Callable<Integer> {
         }
         long[] segment = stabilizer.calibrationSegmentUs();
         stabilizer.toConfig(240, 180, 18.5, io.github.imusteadicam.core.imu.AxisMapping.IDENTITY); // bad values fail here, before any output
+        stabilizer.loadCalibration(); // as does a bad calibration file
         List<Path> outputs = OutputPlan.plan(inputs, output, suffix, format, force);
 
         long[] sizes = new long[inputs.size()];
@@ -134,8 +135,12 @@ public final class StabilizeCommand implements Callable<Integer> {
         }
         long totalNs = System.nanoTime() - start;
         if (!quiet) {
+            String calibration = stabilizer.calibrationSummary();
             for (StabilizationSummary s : done) {
                 out.print(SummaryText.of(s, stats));
+                if (calibration != null) {
+                    out.println("  camera  " + calibration);
+                }
             }
             out.print(SummaryText.total(done, failures, totalNs));
             if (stats) {

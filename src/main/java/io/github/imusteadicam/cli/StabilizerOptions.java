@@ -8,7 +8,17 @@ import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
+import io.github.imusteadicam.io.calibration.CalibrationFileException;
+import io.github.imusteadicam.io.calibration.DvCalibrationFile;
+import io.github.imusteadicam.io.calibration.DvCalibrationFiles;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /** The stabilizer's parameters as command-line options, shared by every command that stabilizes. */
 public final class StabilizerOptions {
@@ -67,6 +77,80 @@ public final class StabilizerOptions {
     @Option(names = "--axes", description = "gyro axis preset (default: from the file format): IDENTITY, DAVIS_RAW, JAER_IMUSAMPLE, DV_AEDAT4")
     String axes;
 
+    @Option(names = "--calibration", paramLabel = "FILE", description = "DV camera calibration (dv-processing JSON or DV's XML): "
+            + "focal lengths, principal point, lens distortion and, when it has them, the IMU-to-camera rotation, gyro bias "
+            + "and IMU time offset; the options it sets cannot be given as well")
+    Path calibrationFile;
+
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec mixee;
+
+    /** The calibration file, once loaded by {@link #loadCalibration}. */
+    private DvCalibrationFile calibration;
+
+    /**
+     * Reads the --calibration file (if any) and refuses options that would set the same values: each
+     * value has one source.
+     *
+     * @throws CalibrationFileException naming the file, field and reason
+     * @throws UsageException for an option that the calibration file also sets
+     */
+    public void loadCalibration() throws IOException {
+        if (calibrationFile == null) {
+            return;
+        }
+        DvCalibrationFile f = DvCalibrationFiles.read(calibrationFile);
+        List<String> clash = new ArrayList<>();
+        for (String o : new String[] {"--focal-mm", "--fx", "--fy", "--cx", "--cy"}) {
+            if (given(o)) {
+                clash.add(o);
+            }
+        }
+        var p = f.calibration().parameters();
+        if (p.contains(io.github.imusteadicam.core.calibration.CameraCalibration.Parameter.IMU_ROTATION) && given("--axes")) {
+            clash.add("--axes");
+        }
+        if (p.contains(io.github.imusteadicam.core.calibration.CameraCalibration.Parameter.GYRO_BIAS)) {
+            for (String o : new String[] {"--bias", "--calibrate-from"}) {
+                if (given(o)) {
+                    clash.add(o);
+                }
+            }
+        }
+        if (p.contains(io.github.imusteadicam.core.calibration.CameraCalibration.Parameter.IMU_DELAY) && given("--imu-delay-ms")) {
+            clash.add("--imu-delay-ms");
+        }
+        if (!clash.isEmpty()) {
+            throw new UsageException("--calibration " + calibrationFile + " sets what " + String.join(", ", clash)
+                    + " would set: give one or the other");
+        }
+        calibration = f;
+    }
+
+    private boolean given(String option) {
+        return mixee != null && mixee.commandLine() != null && mixee.commandLine().getParseResult() != null
+                && mixee.commandLine().getParseResult().hasMatchedOption(option);
+    }
+
+    /** The loaded calibration file, or null. */
+    public DvCalibrationFile calibration() {
+        return calibration;
+    }
+
+    /** One line for the summary: the calibration file's values in force and which ones it set, or null. */
+    public String calibrationSummary() {
+        if (calibration == null) {
+            return null;
+        }
+        var c = calibration.calibration();
+        List<String> set = new ArrayList<>();
+        for (var prm : c.parameters()) {
+            set.add(prm.label());
+        }
+        return String.format(Locale.ROOT, "%s (%s): %s from the calibration file; %s", calibration.source(),
+                calibration.format(), String.join(", ", set), c);
+    }
+
     /** The configuration for a sensor of this size and pitch whose gyro axes the reader reports. */
     public StabilizerConfig toConfig(int widthPx, int heightPx, double pixelPitchUm, AxisMapping sourceAxes) {
         CameraGeometry cam = CameraGeometry.fromLens(widthPx, heightPx, pixelPitchUm, focalMm);
@@ -93,6 +177,14 @@ public final class StabilizerOptions {
                 throw new IllegalArgumentException("--bias needs three values x,y,z, got " + biasDegPerS.length);
             }
             c.setBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
+        }
+        if (calibration != null) {
+            try {
+                calibration.requireSensorSize(widthPx, heightPx);
+            } catch (CalibrationFileException e) {
+                throw new IllegalArgumentException(e.getMessage(), e);
+            }
+            calibration.calibration().applyTo(c, sourceAxes);
         }
         return c;
     }
