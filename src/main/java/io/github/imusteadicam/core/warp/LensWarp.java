@@ -17,14 +17,21 @@ import io.github.imusteadicam.core.camera.LensDistortion;
 public final class LensWarp {
     /** Events per block of the scratch arrays ({@link EventWarper#PROJECTIVE_SCRATCH}). */
     static final int BLOCK = EventWarper.PROJECTIVE_SCRATCH;
+    /**
+     * Added, times the excess of r^2 over the limit, to a point beyond the limit: any excess (at least one
+     * float step of r^2 ~ 1e-7) moves it beyond 1e4 px, off every array; the int cast saturates.
+     */
+    private static final float OFF_SCALE = 1e12f;
     /** Largest |distort(undistort(p)) - p| in normalized units for a table entry to be kept (about 1e-4 px). */
     private static final double UNDISTORT_TOLERANCE = 1e-6;
 
     private final int widthPx;
     private final int heightPx;
-    /** Ideal (undistorted) pinhole pixel of sensor pixel (x, y) at index y * width + x; NaN where none. */
-    private final float[] idealXPx;
-    private final float[] idealYPx;
+    /**
+     * Ideal (undistorted) pinhole pixel of sensor pixel (x, y): x at 2 (y * width + x), y next to it (one
+     * cache line for both); NaN where none.
+     */
+    private final float[] idealPx;
     private final float fx, fy, cx, cy, invFx, invFy;
     private final double fxD, fyD, cxD, cyD;
     private final float k1, k2, k3, p1, p2, twoP1, twoP2;
@@ -57,8 +64,7 @@ public final class LensWarp {
         p2 = (float) d.p2();
         twoP1 = 2 * p1;
         twoP2 = 2 * p2;
-        idealXPx = new float[widthPx * heightPx];
-        idealYPx = new float[widthPx * heightPx];
+        idealPx = new float[2 * widthPx * heightPx];
         double[] out = new double[2];
         double r2Max = 0;
         // one pixel beyond the array on every side, for the radius limit
@@ -71,19 +77,19 @@ public final class LensWarp {
                 }
                 if (u >= 0 && v >= 0 && u < widthPx && v < heightPx) {
                     int i = v * widthPx + u;
-                    idealXPx[i] = ok ? (float) (cam.fxPx() * out[0] + cam.cxPx()) : Float.NaN;
-                    idealYPx[i] = ok ? (float) (cam.fyPx() * out[1] + cam.cyPx()) : Float.NaN;
+                    idealPx[2 * i] = ok ? (float) (cam.fxPx() * out[0] + cam.cxPx()) : Float.NaN;
+                    idealPx[2 * i + 1] = ok ? (float) (cam.fyPx() * out[1] + cam.cyPx()) : Float.NaN;
                 }
             }
         }
         r2Limit = (float) r2Max;
         float[] b = {Float.MAX_VALUE, Float.MAX_VALUE, -Float.MAX_VALUE, -Float.MAX_VALUE};
-        for (int i = 0; i < idealXPx.length; i++) {
-            if (!Float.isNaN(idealXPx[i])) {
-                b[0] = Math.min(b[0], idealXPx[i]);
-                b[1] = Math.min(b[1], idealYPx[i]);
-                b[2] = Math.max(b[2], idealXPx[i]);
-                b[3] = Math.max(b[3], idealYPx[i]);
+        for (int i = 0; i < idealPx.length; i += 2) {
+            if (!Float.isNaN(idealPx[i])) {
+                b[0] = Math.min(b[0], idealPx[i]);
+                b[1] = Math.min(b[1], idealPx[i + 1]);
+                b[2] = Math.max(b[2], idealPx[i]);
+                b[3] = Math.max(b[3], idealPx[i + 1]);
             }
         }
         idealBounds = b[0] <= b[2] ? b : new float[] {0, 0, widthPx - 1, heightPx - 1};
@@ -140,8 +146,7 @@ public final class LensWarp {
         final float e0 = e[0], e1 = e[1], e2 = e[2], e3 = e[3], e4 = e[4], e5 = e[5], e6 = e[6], e7 = e[7], e8 = e[8];
         final float q1 = k1, q2 = k2, q3 = k3, tp1 = twoP1, tp2 = twoP2, pp1 = p1, pp2 = p2, lim = r2Limit;
         final float ffx = fx, ffy = fy, bx = cx + EventWarper.ROUND_BIAS, by = cy + EventWarper.ROUND_BIAS;
-        final float[] tx = idealXPx;
-        final float[] ty = idealYPx;
+        final float[] t = idealPx;
         final int w = widthPx;
         final int wMax = widthPx - 1;
         final int hMax = heightPx - 1;
@@ -152,9 +157,9 @@ public final class LensWarp {
                 int x = xPx[i];
                 int y = yPx[i];
                 boolean inside = (x | y | (wMax - x) | (hMax - y)) >= 0;
-                int idx = inside ? y * w + x : 0;
-                scratchU[k] = inside ? tx[idx] : Float.NaN;
-                scratchV[k] = ty[idx];
+                int idx = inside ? 2 * (y * w + x) : 0;
+                scratchU[k] = inside ? t[idx] : Float.NaN;
+                scratchV[k] = t[idx + 1];
             }
             for (int k = 0; k < n; k++) {
                 float u = scratchU[k];
@@ -169,9 +174,10 @@ public final class LensWarp {
                 float radial = 1f + r2 * (q1 + r2 * (q2 + r2 * q3));
                 float xd = xn * radial + tp1 * xy + pp2 * (r2 + 2f * xx);
                 float yd = yn * radial + pp1 * (r2 + 2f * yy) + tp2 * xy;
-                boolean keep = r2 <= lim;
-                scratchU[k] = keep ? ffx * xd + bx : 0f;
-                scratchV[k] = keep ? ffy * yd + by : 0f;
+                // beyond the limit: pushed far off the array, without a branch or a select (vectorizes)
+                float over = Math.max(0f, r2 - lim) * OFF_SCALE;
+                scratchU[k] = ffx * xd + bx + over;
+                scratchV[k] = ffy * yd + by + over;
             }
             for (int i = b, k = 0; i < end; i++, k++) {
                 outXPx[i] = (int) scratchU[k] - EventWarper.INT_BIAS;
@@ -187,9 +193,9 @@ public final class LensWarp {
      */
     void map(int x, int y, float[] e, int[] out) {
         boolean inside = (x | y | (widthPx - 1 - x) | (heightPx - 1 - y)) >= 0;
-        int idx = inside ? y * widthPx + x : 0;
-        float u = inside ? idealXPx[idx] : Float.NaN;
-        float v = idealYPx[idx];
+        int idx = inside ? 2 * (y * widthPx + x) : 0;
+        float u = inside ? idealPx[idx] : Float.NaN;
+        float v = idealPx[idx + 1];
         float r = 1f / (e[6] * u + e[7] * v + e[8]);
         float xn = (e[0] * u + e[1] * v + e[2]) * r;
         float yn = (e[3] * u + e[4] * v + e[5]) * r;
@@ -200,9 +206,9 @@ public final class LensWarp {
         float radial = 1f + r2 * (k1 + r2 * (k2 + r2 * k3));
         float xd = xn * radial + twoP1 * xy + p2 * (r2 + 2f * xx);
         float yd = yn * radial + p1 * (r2 + 2f * yy) + twoP2 * xy;
-        boolean keep = r2 <= r2Limit;
-        float su = keep ? fx * xd + (cx + EventWarper.ROUND_BIAS) : 0f;
-        float sv = keep ? fy * yd + (cy + EventWarper.ROUND_BIAS) : 0f;
+        float over = Math.max(0f, r2 - r2Limit) * OFF_SCALE;
+        float su = fx * xd + (cx + EventWarper.ROUND_BIAS) + over;
+        float sv = fy * yd + (cy + EventWarper.ROUND_BIAS) + over;
         out[0] = (int) su - EventWarper.INT_BIAS;
         out[1] = (int) sv - EventWarper.INT_BIAS;
     }
@@ -217,9 +223,9 @@ public final class LensWarp {
             out[1] = Float.NaN;
             return;
         }
-        int idx = y * widthPx + x;
-        double u = idealXPx[idx];
-        double v = idealYPx[idx];
+        int idx = 2 * (y * widthPx + x);
+        double u = idealPx[idx];
+        double v = idealPx[idx + 1];
         double w = h[6] * u + h[7] * v + h[8];
         double xn = ((h[0] * u + h[1] * v + h[2]) / w - cx) / fx;
         double yn = ((h[3] * u + h[4] * v + h[5]) / w - cy) / fy;
