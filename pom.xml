@@ -24,6 +24,7 @@
     <usb4java.version>1.3.0</usb4java.version>
     <jogl.version>2.6.0</jogl.version>
     <jmh.version>1.37</jmh.version>
+    <hipparchus.version>3.1</hipparchus.version>
     <commons-compress.version>1.28.0</commons-compress.version>
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
     <surefire.version>3.5.2</surefire.version>
@@ -59,6 +60,12 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-compress</artifactId>
       <version>${commons-compress.version}</version>
+    </dependency>
+    <dependency>
+      <!-- derivative-free optimizer (BOBYQA) of the self-calibration, core/calibration only -->
+      <groupId>org.hipparchus</groupId>
+      <artifactId>hipparchus-optim</artifactId>
+      <version>${hipparchus.version}</version>
     </dependency>
     <dependency>
       <groupId>org.usb4java</groupId>

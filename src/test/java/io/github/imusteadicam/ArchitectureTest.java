@@ -16,12 +16,19 @@ import org.junit.jupiter.api.Test;
 /** The layering rule of docs/architecture.md, checked on the sources. */
 class ArchitectureTest {
     private static final Path ROOT = Path.of("src/main/java/io/github/imusteadicam");
-    private static final Pattern REF = Pattern.compile("\\b(?:import\\s+(?:static\\s+)?)?((?:io\\.github\\.imusteadicam|net\\.sf\\.jaer|eu\\.seebetter|com\\.jogamp|picocli|com\\.google|net\\.jpountz|com\\.github|org\\.usb4java)[\\w.]*)");
+    private static final Pattern REF = Pattern.compile("\\b(?:import\\s+(?:static\\s+)?)?((?:io\\.github\\.imusteadicam|net\\.sf\\.jaer|eu\\.seebetter|com\\.jogamp|picocli|com\\.google|net\\.jpountz|com\\.github|org\\.usb4java|org\\.hipparchus)[\\w.]*)");
 
     private static List<String> violations(String layer, List<String> allowedPrefixes) throws IOException {
+        return violations(layer, allowedPrefixes, null);
+    }
+
+    /** As above, leaving out the files under {@code except} (a sub-folder of the layer checked on its own). */
+    private static List<String> violations(String layer, List<String> allowedPrefixes, String except) throws IOException {
         List<String> bad = new ArrayList<>();
+        Path skip = except == null ? null : ROOT.resolve(except);
         try (Stream<Path> files = Files.walk(ROOT.resolve(layer))) {
-            for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java"))::iterator) {
+            for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".java")
+                    && (skip == null || !p.startsWith(skip)))::iterator) {
                 for (String line : Files.readAllLines(f)) {
                     String code = line.strip().replaceAll("\"(?:[^\"\\\\]|\\\\.)*\"", "\"\"");
                     if (code.startsWith("*") || code.startsWith("//") || code.startsWith("/*")) {
@@ -43,7 +50,12 @@ class ArchitectureTest {
     @Test
     void coreDependsOnNothingElse() throws IOException {
         assertTrue(Files.isDirectory(ROOT.resolve("core")), "run from the project root");
-        assertEquals(List.of(), violations("core", List.of("io.github.imusteadicam.core")));
+        assertEquals(List.of(), violations("core", List.of("io.github.imusteadicam.core"), "core/calibration"));
+    }
+
+    @Test
+    void onlyTheCoreCalibrationUsesALibraryTheOptimizer() throws IOException {
+        assertEquals(List.of(), violations("core/calibration", List.of("io.github.imusteadicam.core", "org.hipparchus")));
     }
 
     @Test

@@ -85,7 +85,7 @@ public final class FileStabilization {
             throws IOException, StabilizationRefusedException {
         GyroCalibration cal;
         try (RecordingReader r = RecordingFiles.open(in)) {
-            cal = SegmentCalibration.measure(r, config.axisMapping(), segmentUs[0], segmentUs[1]);
+            cal = SegmentCalibration.measure(r, config, segmentUs[0], segmentUs[1]);
         }
         String seg = String.format(Locale.ROOT, "--calibrate-from %.3f:%.3f", segmentUs[0] / 1e6, segmentUs[1] / 1e6);
         if (!cal.accepted()) {

@@ -1,58 +1,22 @@
 package io.github.imusteadicam.metrics;
 
-import java.util.Arrays;
+import io.github.imusteadicam.core.sharpness.GaussianSplat;
 
 /**
- * Gaussian-splat sharpness S_G: per time window, every event is drawn as a unit-mass 2-D Gaussian
+ * Gaussian-splat sharpness S_G per time window: every event is drawn as a unit-mass 2-D Gaussian
  * (sigma {@link #sigmaPx()}) integrated over each pixel, and {@code S_G = sum_x I(x)^2 / sum_x I(x)}.
- * Unlike counting events per rounded pixel, S_G moves smoothly with sub-pixel positions, so it rewards
- * real alignment and not the accident of two events rounding to the same pixel.
- *
- * <p>Pixel k spans {@code [k - 0.5, k + 0.5)} (integer coordinates are pixel centres). An event at
- * {@code (x, y)} gives pixel (i, j) the weight {@code wx(i) * wy(j)}, with
- * {@code wx(i) = [Phi(clip((i + 0.5 - x)/sigma)) - Phi(clip((i - 0.5 - x)/sigma))] / [Phi(4) - Phi(-4)]}
- * and {@code clip} to [-4, 4]: the Gaussian truncated at +-4 sigma and renormalised so every event adds
- * exactly 1 (to rounding). The canvas is the sensor plus {@code marginPx} on every side, so events warped
- * off the array still count; an event whose +-4 sigma footprint does not fit entirely inside the canvas
- * (or whose position is not finite) is counted in {@link SharpnessSeries#offCanvasEvents()} and ignored.
- *
- * <p>Cost: separable weights, footprint + 1 CDF values per axis per event (10 for sigma 1, sharing one
- * node offset via {@link NormalCdf#cdfRun}), then footprint^2 additions; per window the touched bounding
- * box is summed and cleared, or, when that box is much larger than the window's footprints (short windows,
- * large sensors), the footprints are revisited instead. One instance owns its canvas and scratch arrays (allocated once); it is not
- * thread-safe.
+ * The splat, its truncation at +-4 sigma, the canvas (sensor plus {@code marginPx}) and the sums are the
+ * core's {@link GaussianSplat}, the same kernel the self-calibration maximizes; this class runs it over
+ * {@link TimeWindows} and counts the events whose footprint left the canvas in
+ * {@link SharpnessSeries#offCanvasEvents()}. One instance owns its canvas; it is not thread-safe.
  */
 public final class GaussianSharpness {
-    public static final double DEFAULT_SIGMA_PX = 1.0;
-    public static final int DEFAULT_MARGIN_PX = 64;
+    public static final double DEFAULT_SIGMA_PX = GaussianSplat.DEFAULT_SIGMA_PX;
+    public static final int DEFAULT_MARGIN_PX = GaussianSplat.DEFAULT_MARGIN_PX;
     /** Truncation of the splat, in sigmas. */
-    public static final double TRUNCATION_SIGMAS = 4.0;
+    public static final double TRUNCATION_SIGMAS = GaussianSplat.TRUNCATION_SIGMAS;
 
-    private final int sensorWidthPx;
-    private final int sensorHeightPx;
-    private final int marginPx;
-    private final double sigmaPx;
-    private final double invSigma;
-    private final double reachPx;
-    private final int canvasWidthPx;
-    private final int canvasHeightPx;
-    private final double[] canvas;
-    private final double[] wx;
-    private final double[] wy;
-    /** Phi(-4) and Phi(4): the clipped outer edges of every footprint. */
-    private final double cdfLow;
-    private final double cdfHigh;
-    /** 1 / (Phi(4) - Phi(-4)) squared, applied once per event to the y weights. */
-    private final double norm2;
-    /** Weights for an event exactly at a pixel centre (the int overload), already normalised. */
-    private final double[] centreKernel;
-    private final int centreKernelLo;
-
-    // Bounding box of the pixels touched in the current window, in canvas coordinates (inclusive).
-    private int boxX0;
-    private int boxX1;
-    private int boxY0;
-    private int boxY1;
+    private final GaussianSplat splat;
 
     /** Sigma 1 px, margin 64 px. */
     public GaussianSharpness(int sensorWidthPx, int sensorHeightPx) {
@@ -60,50 +24,23 @@ public final class GaussianSharpness {
     }
 
     public GaussianSharpness(int sensorWidthPx, int sensorHeightPx, int marginPx, double sigmaPx) {
-        if (sensorWidthPx <= 0 || sensorHeightPx <= 0 || marginPx < 0) {
-            throw new IllegalArgumentException("bad canvas: " + sensorWidthPx + "x" + sensorHeightPx + " margin " + marginPx);
-        }
-        if (!(sigmaPx >= 0.05 && sigmaPx <= 16)) {
-            throw new IllegalArgumentException("sigmaPx must be in [0.05, 16], got " + sigmaPx);
-        }
-        this.sensorWidthPx = sensorWidthPx;
-        this.sensorHeightPx = sensorHeightPx;
-        this.marginPx = marginPx;
-        this.sigmaPx = sigmaPx;
-        this.invSigma = 1.0 / sigmaPx;
-        this.reachPx = TRUNCATION_SIGMAS * sigmaPx;
-        this.canvasWidthPx = sensorWidthPx + 2 * marginPx;
-        this.canvasHeightPx = sensorHeightPx + 2 * marginPx;
-        this.canvas = new double[Math.multiplyExact(canvasWidthPx, canvasHeightPx)];
-        int maxFootprint = (int) Math.floor(2 * reachPx) + 2;
-        this.wx = new double[maxFootprint];
-        this.wy = new double[maxFootprint];
-        this.cdfLow = NormalCdf.cdf(-TRUNCATION_SIGMAS);
-        this.cdfHigh = NormalCdf.cdf(TRUNCATION_SIGMAS);
-        double norm = 1.0 / (cdfHigh - cdfLow);
-        this.norm2 = norm * norm;
-        this.centreKernelLo = firstPixel(0.0);
-        int len = weights(0.0, centreKernelLo, wx);
-        this.centreKernel = new double[len];
-        for (int j = 0; j < len; j++) {
-            centreKernel[j] = wx[j] * norm;
-        }
+        this.splat = new GaussianSplat(sensorWidthPx, sensorHeightPx, marginPx, sigmaPx);
     }
 
     public int sensorWidthPx() {
-        return sensorWidthPx;
+        return splat.sensorWidthPx();
     }
 
     public int sensorHeightPx() {
-        return sensorHeightPx;
+        return splat.sensorHeightPx();
     }
 
     public int marginPx() {
-        return marginPx;
+        return splat.marginPx();
     }
 
     public double sigmaPx() {
-        return sigmaPx;
+        return splat.sigmaPx();
     }
 
     /** S_G per window for sub-pixel positions. */
@@ -123,26 +60,24 @@ public final class GaussianSharpness {
         long used = 0;
         long off = 0;
         for (int w = 0; w < k; w++) {
-            resetBox();
-            int drawn = 0;
+            splat.beginWindow();
             for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                 int i = windows.eventIndex(p);
-                if (splat(pos.xPx(i), pos.yPx(i))) {
+                if (splat.add(pos.xPx(i), pos.yPx(i))) {
                     used++;
-                    drawn++;
                 } else {
                     off++;
                 }
             }
-            if (sweepIsCheaper(drawn)) {
-                resetSums();
+            if (splat.sweepIsCheaper()) {
+                splat.beginSweep();
                 for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                     int i = windows.eventIndex(p);
-                    sweep(pos.xPx(i), pos.yPx(i));
+                    splat.sweep(pos.xPx(i), pos.yPx(i));
                 }
-                values[w] = sweptValue();
+                values[w] = splat.sweptValue();
             } else {
-                values[w] = finishWindow();
+                values[w] = splat.finishWindow();
             }
         }
         return new SharpnessSeries(windows.originUs(), windows.windowUs(), values, used, off);
@@ -159,26 +94,24 @@ public final class GaussianSharpness {
         long used = 0;
         long off = 0;
         for (int w = 0; w < k; w++) {
-            resetBox();
-            int drawn = 0;
+            splat.beginWindow();
             for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                 int i = windows.eventIndex(p);
-                if (splatAtCentre(xPx[i], yPx[i])) {
+                if (splat.addAtCentre(xPx[i], yPx[i])) {
                     used++;
-                    drawn++;
                 } else {
                     off++;
                 }
             }
-            if (sweepIsCheaper(drawn)) {
-                resetSums();
+            if (splat.sweepIsCheaper()) {
+                splat.beginSweep();
                 for (int p = windows.windowStart(w), end = windows.windowEnd(w); p < end; p++) {
                     int i = windows.eventIndex(p);
-                    sweep((double) xPx[i] + centreKernelLo, (double) yPx[i] + centreKernelLo, centreKernel.length);
+                    splat.sweepAtCentre(xPx[i], yPx[i]);
                 }
-                values[w] = sweptValue();
+                values[w] = splat.sweptValue();
             } else {
-                values[w] = finishWindow();
+                values[w] = splat.finishWindow();
             }
         }
         return new SharpnessSeries(windows.originUs(), windows.windowUs(), values, used, off);
@@ -188,183 +121,5 @@ public final class GaussianSharpness {
         if (xLength < windows.eventCount() || yLength < windows.eventCount()) {
             throw new IllegalArgumentException("position arrays shorter than the " + windows.eventCount() + " events");
         }
-    }
-
-    /** First pixel whose extent overlaps [x - reach, x + reach]. */
-    private int firstPixel(double xPx) {
-        return (int) Math.floor(xPx - reachPx + 0.5);
-    }
-
-    /**
-     * Unnormalised pixel weights from pixel {@code lo} on; returns how many. The first pixel's lower edge
-     * is at or below x - reach and the last pixel's upper edge at or above x + reach, so those two edges
-     * clip to exactly -4 and +4 sigma and only the interior edges need the CDF.
-     */
-    private int weights(double xPx, int lo, double[] out) {
-        int hi = (int) Math.floor(xPx + reachPx + 0.5);
-        int len = hi - lo + 1;
-        // Interior edges lo + 0.5 .. hi - 0.5 lie within (-4, 4] sigma; CDF values go to out[0 .. len-2].
-        NormalCdf.cdfRun((lo + 0.5 - xPx) * invSigma, invSigma, len - 1, out);
-        double prev = cdfLow;
-        for (int j = 0; j < len - 1; j++) {
-            double c = out[j];
-            out[j] = c - prev;
-            prev = c;
-        }
-        out[len - 1] = cdfHigh - prev;
-        return len;
-    }
-
-    private boolean splat(double xPx, double yPx) {
-        // Reject in double first: the footprint must lie inside the canvas (NaN fails every comparison).
-        double loX = Math.floor(xPx - reachPx + 0.5);
-        double hiX = Math.floor(xPx + reachPx + 0.5);
-        double loY = Math.floor(yPx - reachPx + 0.5);
-        double hiY = Math.floor(yPx + reachPx + 0.5);
-        if (!(loX >= -marginPx && hiX <= sensorWidthPx - 1 + marginPx
-                && loY >= -marginPx && hiY <= sensorHeightPx - 1 + marginPx)) {
-            return false;
-        }
-        int x0 = (int) loX;
-        int y0 = (int) loY;
-        int nx = weights(xPx, x0, wx);
-        int ny = weights(yPx, y0, wy);
-        int cx0 = x0 + marginPx;
-        int cy0 = y0 + marginPx;
-        for (int r = 0; r < ny; r++) {
-            double wr = wy[r] * norm2;
-            int base = (cy0 + r) * canvasWidthPx + cx0;
-            for (int c = 0; c < nx; c++) {
-                canvas[base + c] += wr * wx[c];
-            }
-        }
-        growBox(cx0, cx0 + nx - 1, cy0, cy0 + ny - 1);
-        return true;
-    }
-
-    private boolean splatAtCentre(int xPx, int yPx) {
-        int len = centreKernel.length;
-        long x0 = (long) xPx + centreKernelLo;
-        long y0 = (long) yPx + centreKernelLo;
-        if (x0 < -marginPx || x0 + len - 1 > sensorWidthPx - 1 + marginPx
-                || y0 < -marginPx || y0 + len - 1 > sensorHeightPx - 1 + marginPx) {
-            return false;
-        }
-        int cx0 = (int) x0 + marginPx;
-        int cy0 = (int) y0 + marginPx;
-        double[] kernel = centreKernel;
-        for (int r = 0; r < len; r++) {
-            double wr = kernel[r];
-            int base = (cy0 + r) * canvasWidthPx + cx0;
-            for (int c = 0; c < len; c++) {
-                canvas[base + c] += wr * kernel[c];
-            }
-        }
-        growBox(cx0, cx0 + len - 1, cy0, cy0 + len - 1);
-        return true;
-    }
-
-    // Sums of the current window when it is cleared by revisiting its events instead of its bounding box.
-    private double sweptSum;
-    private double sweptSumSq;
-
-    /**
-     * Whether revisiting the window's footprints (about footprint^2 reads per drawn event) costs less than
-     * scanning the bounding box: true for sparse windows on large canvases (short windows, big sensors).
-     */
-    private boolean sweepIsCheaper(int drawn) {
-        if (boxX1 < boxX0) {
-            return false;
-        }
-        long box = (long) (boxX1 - boxX0 + 1) * (boxY1 - boxY0 + 1);
-        long footprint = wx.length;
-        return box > 2 * footprint * footprint * drawn;
-    }
-
-    private void resetSums() {
-        sweptSum = 0;
-        sweptSumSq = 0;
-    }
-
-    /** Adds the footprint of a sub-pixel event to the sums and clears it (each pixel is counted once). */
-    private void sweep(double xPx, double yPx) {
-        double loX = Math.floor(xPx - reachPx + 0.5);
-        double hiX = Math.floor(xPx + reachPx + 0.5);
-        double loY = Math.floor(yPx - reachPx + 0.5);
-        double hiY = Math.floor(yPx + reachPx + 0.5);
-        if (!(loX >= -marginPx && hiX <= sensorWidthPx - 1 + marginPx
-                && loY >= -marginPx && hiY <= sensorHeightPx - 1 + marginPx)) {
-            return; // was not drawn
-        }
-        sweepBox((int) loX, (int) hiX, (int) loY, (int) hiY);
-    }
-
-    /** As {@link #sweep(double, double)} for a centre-kernel footprint starting at pixel (x0, y0). */
-    private void sweep(double x0, double y0, int len) {
-        if (x0 < -marginPx || x0 + len - 1 > sensorWidthPx - 1 + marginPx
-                || y0 < -marginPx || y0 + len - 1 > sensorHeightPx - 1 + marginPx) {
-            return;
-        }
-        sweepBox((int) x0, (int) x0 + len - 1, (int) y0, (int) y0 + len - 1);
-    }
-
-    private void sweepBox(int x0, int x1, int y0, int y1) {
-        for (int y = y0; y <= y1; y++) {
-            int base = (y + marginPx) * canvasWidthPx + marginPx;
-            for (int x = x0; x <= x1; x++) {
-                double v = canvas[base + x];
-                if (v != 0) {
-                    sweptSum += v;
-                    sweptSumSq += v * v;
-                    canvas[base + x] = 0;
-                }
-            }
-        }
-    }
-
-    private double sweptValue() {
-        return sweptSum > 0 ? sweptSumSq / sweptSum : Double.NaN;
-    }
-
-    private void resetBox() {
-        boxX0 = Integer.MAX_VALUE;
-        boxY0 = Integer.MAX_VALUE;
-        boxX1 = Integer.MIN_VALUE;
-        boxY1 = Integer.MIN_VALUE;
-    }
-
-    private void growBox(int x0, int x1, int y0, int y1) {
-        if (x0 < boxX0) {
-            boxX0 = x0;
-        }
-        if (x1 > boxX1) {
-            boxX1 = x1;
-        }
-        if (y0 < boxY0) {
-            boxY0 = y0;
-        }
-        if (y1 > boxY1) {
-            boxY1 = y1;
-        }
-    }
-
-    /** S_G of the window drawn so far, clearing the canvas; NaN if nothing was drawn. */
-    private double finishWindow() {
-        if (boxX1 < boxX0) {
-            return Double.NaN;
-        }
-        double sum = 0;
-        double sumSq = 0;
-        for (int y = boxY0; y <= boxY1; y++) {
-            int from = y * canvasWidthPx + boxX0;
-            int to = y * canvasWidthPx + boxX1 + 1;
-            for (int i = from; i < to; i++) {
-                double v = canvas[i];
-                sum += v;
-                sumSq += v * v;
-            }
-            Arrays.fill(canvas, from, to, 0.0);
-        }
-        return sum > 0 ? sumSq / sum : Double.NaN;
     }
 }

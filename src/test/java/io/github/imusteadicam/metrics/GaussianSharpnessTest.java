@@ -3,6 +3,7 @@ package io.github.imusteadicam.metrics;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.imusteadicam.core.sharpness.NormalCdfTest;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 

@@ -1,4 +1,4 @@
-package io.github.imusteadicam.metrics;
+package io.github.imusteadicam.core.sharpness;
 
 /**
  * The standard normal CDF {@code Phi(z)} and {@code erf(x)}, which Java does not provide.

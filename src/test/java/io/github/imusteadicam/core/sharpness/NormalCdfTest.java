@@ -1,14 +1,14 @@
-package io.github.imusteadicam.metrics;
+package io.github.imusteadicam.core.sharpness;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
-class NormalCdfTest {
+public class NormalCdfTest {
 
     /** erf from the all-positive series 2/sqrt(pi) e^{-x^2} sum 2^n x^{2n+1}/(2n+1)!!: no cancellation. */
-    static double referenceErf(double x) {
+    public static double referenceErf(double x) {
         double ax = Math.abs(x);
         double term = ax;
         double sum = ax;

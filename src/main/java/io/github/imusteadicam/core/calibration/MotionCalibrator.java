@@ -1,0 +1,515 @@
+package io.github.imusteadicam.core.calibration;
+
+import io.github.imusteadicam.core.StabilizerConfig;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.CancellationException;
+import java.util.function.BooleanSupplier;
+import java.util.function.DoubleConsumer;
+import org.hipparchus.exception.MathIllegalStateException;
+import org.hipparchus.optim.InitialGuess;
+import org.hipparchus.optim.MaxEval;
+import org.hipparchus.optim.PointValuePair;
+import org.hipparchus.optim.SimpleBounds;
+import org.hipparchus.optim.nonlinear.scalar.GoalType;
+import org.hipparchus.optim.nonlinear.scalar.ObjectiveFunction;
+import org.hipparchus.optim.nonlinear.scalar.noderiv.BOBYQAOptimizer;
+
+/**
+ * Self-calibration from a MOVING recording by contrast maximization (Gallego and Scaramuzza 2017,
+ * "Accurate angular velocity estimation with an event camera"): the gyro bias, the IMU delay, the focal
+ * length and the principal point are the values that make the motion-compensated events sharpest over
+ * many short windows spread across the recording ({@link ContrastObjective}: each window warped to its
+ * own start by the stabilizer's exact rotation model, no high-pass, no resets; objective the mean over
+ * windows of S_G relative to the start). Hipparchus' BOBYQA maximizes it.
+ *
+ * <p>A parameter is estimated only where the motion constrains it: the focal length needs pan or tilt
+ * that varies between windows (a constant rate cannot be told from a bias), the principal point needs
+ * roll that varies, the delay needs angular acceleration. The others keep their start values and are
+ * reported "not identifiable" with the reason. Uncertainty: the windows are dealt into
+ * {@link Settings#groups} disjoint groups, each group is re-optimized from the estimate, and the
+ * spread of the group estimates divided by sqrt(groups) is the one-sigma uncertainty; a parameter whose
+ * groups disagree by more than its limit is reported not identifiable too.
+ *
+ * <p>Thread use: {@link #estimate} runs on any thread on a snapshot; it reports progress 0..1 and stops
+ * with a {@link CancellationException} when the cancel test says so.
+ */
+public final class MotionCalibrator {
+
+    /** The parameters, in the order of {@link MotionCalibration#estimates()}. */
+    public enum Parameter {
+        BIAS_X("gyro bias x", "deg/s", 3),
+        BIAS_Y("gyro bias y", "deg/s", 3),
+        BIAS_Z("gyro bias z", "deg/s", 3),
+        IMU_DELAY("IMU delay", "ms", 2),
+        FOCAL_LENGTH("focal length", "px", 1),
+        PRINCIPAL_X("principal point x", "px", 1),
+        PRINCIPAL_Y("principal point y", "px", 1);
+
+        private final String label;
+        private final String unit;
+        private final int decimals;
+
+        Parameter(String label, String unit, int decimals) {
+            this.label = label;
+            this.unit = unit;
+            this.decimals = decimals;
+        }
+
+        public String label() {
+            return label;
+        }
+
+        public String unit() {
+            return unit;
+        }
+
+        int decimals() {
+            return decimals;
+        }
+    }
+
+    /**
+     * How to calibrate.
+     *
+     * @param windowUs length of each window, us
+     * @param maxWindows at most this many windows, spread evenly over the recording
+     * @param maxEventsPerWindow events kept per window (an even stride over the window)
+     * @param groups disjoint groups of windows for the uncertainty (at least 2)
+     * @param maxEvaluations objective evaluations for the main optimization
+     * @param maxDelayUs the IMU delay is searched within +- this around the start
+     * @param estimateDelay false keeps the delay as given
+     * @param estimateFocal false keeps the focal length as given
+     * @param estimatePrincipalPoint false keeps the principal point as given
+     */
+    public record Settings(long windowUs, int maxWindows, int maxEventsPerWindow, int groups, int maxEvaluations,
+            long maxDelayUs, boolean estimateDelay, boolean estimateFocal, boolean estimatePrincipalPoint) {
+        public Settings {
+            if (windowUs < 1000 || maxWindows < MIN_WINDOWS || maxEventsPerWindow < 100 || groups < 2
+                    || maxEvaluations < 20 || maxDelayUs < 0) {
+                throw new IllegalArgumentException("bad calibration settings: " + windowUs + " us windows, "
+                        + maxWindows + " windows, " + maxEventsPerWindow + " events each, " + groups + " groups, "
+                        + maxEvaluations + " evaluations, delay +-" + maxDelayUs + " us");
+            }
+        }
+
+        /** 50 ms windows, at most 48 of them with 4000 events each, 4 groups, delay within +-20 ms. */
+        public static Settings defaults() {
+            return new Settings(50_000, 48, 4000, 4, 400, 20_000, true, true, true);
+        }
+
+        public Settings withWindowUs(long us) {
+            return new Settings(us, maxWindows, maxEventsPerWindow, groups, maxEvaluations, maxDelayUs, estimateDelay,
+                    estimateFocal, estimatePrincipalPoint);
+        }
+
+        public Settings withMaxWindows(int n) {
+            return new Settings(windowUs, n, maxEventsPerWindow, groups, maxEvaluations, maxDelayUs, estimateDelay,
+                    estimateFocal, estimatePrincipalPoint);
+        }
+
+        public Settings withMaxEventsPerWindow(int n) {
+            return new Settings(windowUs, maxWindows, n, groups, maxEvaluations, maxDelayUs, estimateDelay,
+                    estimateFocal, estimatePrincipalPoint);
+        }
+
+        /** Which of delay, focal length and principal point may be estimated (the bias always is). */
+        public Settings withEstimated(boolean delay, boolean focal, boolean principalPoint) {
+            return new Settings(windowUs, maxWindows, maxEventsPerWindow, groups, maxEvaluations, maxDelayUs, delay,
+                    focal, principalPoint);
+        }
+    }
+
+    /** Fewer usable windows than this, and nothing is estimated. */
+    static final int MIN_WINDOWS = 8;
+    /** A window with fewer events than this is not used. */
+    static final int MIN_EVENTS_PER_WINDOW = 200;
+    /** Fewer events over all windows than this, and nothing is estimated. */
+    static final int MIN_EVENTS = 10_000;
+    /** Spread across windows of the window-mean pan/tilt rate needed for the focal length, deg/s. */
+    static final double MIN_PAN_TILT_SPREAD_DEG_PER_S = 10;
+    /** Spread across windows of the window-mean roll rate needed for the principal point, deg/s. */
+    static final double MIN_ROLL_SPREAD_DEG_PER_S = 20;
+    /** Rms angular acceleration needed for the IMU delay, deg/s^2. */
+    static final double MIN_ANGULAR_ACCELERATION_DEG_PER_S2 = 200;
+    /** One-sigma uncertainty above which an estimate is reported not identifiable, per parameter. */
+    private static final double[] MAX_UNCERTAINTY = {1.0, 1.0, 1.0, 2.0, 0.05, 6.0, 6.0};
+    /** Search bounds around the start (display units; focal as a fraction of the start). */
+    private static final double BIAS_BOUND_DEG_PER_S = 20;
+    private static final double FOCAL_BOUND_FRACTION = 0.4;
+    private static final double PRINCIPAL_BOUND_PX = 40;
+
+    /** BOBYQA stops when its trust region is this small, in scaled units (deg/s, ms, % of f, px). */
+    private static final double STOP_RADIUS = 0.02;
+
+    private final Settings settings;
+
+    public MotionCalibrator(Settings settings) {
+        this.settings = java.util.Objects.requireNonNull(settings, "settings");
+    }
+
+    public Settings settings() {
+        return settings;
+    }
+
+    /** {@link #estimate(CalibrationRecording, StabilizerConfig, DoubleConsumer, BooleanSupplier)} without progress or cancel. */
+    public MotionCalibration estimate(CalibrationRecording rec, StabilizerConfig start) {
+        return estimate(rec, start, null, null);
+    }
+
+    /**
+     * Estimates the parameters from a recording, starting from those of {@code start} (its camera must
+     * be the recording's sensor size).
+     *
+     * @param progress told the fraction done, 0..1 (may be null)
+     * @param cancelled polled between evaluations; true stops with a CancellationException (may be null)
+     */
+    public MotionCalibration estimate(CalibrationRecording rec, StabilizerConfig start, DoubleConsumer progress,
+            BooleanSupplier cancelled) {
+        CalibrationParameters p0 = CalibrationParameters.of(start);
+        if (start.camera().widthPx() != rec.widthPx || start.camera().heightPx() != rec.heightPx) {
+            throw new IllegalArgumentException("the camera is " + start.camera().widthPx() + "x" + start.camera().heightPx()
+                    + " but the recording " + rec.widthPx + "x" + rec.heightPx);
+        }
+        long[] windowStarts = chooseWindows(rec);
+        if (windowStarts.length < MIN_WINDOWS) {
+            return MotionCalibration.failed(String.format(Locale.ROOT,
+                    "too short to calibrate: %.2f s of events with IMU gives %d windows of %d ms (at least %d needed)",
+                    rec.eventSpanS(), windowStarts.length, settings.windowUs() / 1000, MIN_WINDOWS), p0);
+        }
+        ContrastObjective all = new ContrastObjective(rec, windowStarts, settings.windowUs(),
+                settings.maxEventsPerWindow(), start.camera());
+        List<Integer> usable = new ArrayList<>();
+        int events = 0;
+        for (int w = 0; w < all.windowCount(); w++) {
+            if (all.eventsIn(w) >= MIN_EVENTS_PER_WINDOW) {
+                usable.add(w);
+                events += all.eventsIn(w);
+            }
+        }
+        if (usable.size() < MIN_WINDOWS || events < MIN_EVENTS) {
+            return MotionCalibration.failed(String.format(Locale.ROOT,
+                    "too few events to calibrate: %d windows of %d ms hold at least %d events (%d needed), %d events "
+                            + "in all (%d needed); move the camera over a textured scene", usable.size(),
+                    settings.windowUs() / 1000, MIN_EVENTS_PER_WINDOW, MIN_WINDOWS, events, MIN_EVENTS), p0);
+        }
+        int[] used = usable.stream().mapToInt(Integer::intValue).toArray();
+        Motion motion = motionOf(rec, all, used, p0);
+
+        // Which parameters the motion constrains.
+        String[] why = new String[7];
+        if (!settings.estimateDelay()) {
+            why[3] = "kept as given (not estimated)";
+        } else if (motion.angularAccelerationDegPerS2 < MIN_ANGULAR_ACCELERATION_DEG_PER_S2) {
+            why[3] = String.format(Locale.ROOT, "the rotation rate hardly changes (rms angular acceleration %.0f deg/s^2, "
+                    + "at least %.0f needed)", motion.angularAccelerationDegPerS2, MIN_ANGULAR_ACCELERATION_DEG_PER_S2);
+        }
+        if (!settings.estimateFocal()) {
+            why[4] = "kept as given (not estimated)";
+        } else if (motion.panTiltSpreadDegPerS < MIN_PAN_TILT_SPREAD_DEG_PER_S) {
+            why[4] = String.format(Locale.ROOT, "no varying pan or tilt (window-mean rate spread %.1f deg/s, at least "
+                    + "%.0f needed)", motion.panTiltSpreadDegPerS, MIN_PAN_TILT_SPREAD_DEG_PER_S);
+        }
+        if (!settings.estimatePrincipalPoint()) {
+            why[5] = "kept as given (not estimated)";
+        } else if (motion.rollSpreadDegPerS < MIN_ROLL_SPREAD_DEG_PER_S) {
+            why[5] = String.format(Locale.ROOT, "no roll (window-mean roll rate spread %.1f deg/s, at least %.0f needed)",
+                    motion.rollSpreadDegPerS, MIN_ROLL_SPREAD_DEG_PER_S);
+        }
+        why[6] = why[5];
+        int[] free = freeParameters(why);
+
+        Search search = new Search(all, p0, free, settings.maxDelayUs() / 1000.0, progress, cancelled,
+                0.6 * settings.maxEvaluations() + settings.groups() * (10.0 * Parameter.values().length + 10) / 2);
+        double[] x0 = new double[free.length];
+        double[] xBest = search.optimize(used, x0, 1.0, settings.maxEvaluations());
+        CalibrationParameters best = search.parameters(xBest);
+        int mainEvaluations = search.evaluations;
+
+        // Uncertainty: re-optimize on disjoint groups of windows, starting at the estimate.
+        int g = Math.min(settings.groups(), used.length / (MIN_WINDOWS / 2));
+        g = Math.max(g, 2);
+        double[][] groupX = new double[g][];
+        for (int k = 0; k < g; k++) {
+            int n = 0;
+            for (int j = k; j < used.length; j += g) {
+                n++;
+            }
+            int[] members = new int[n];
+            for (int j = k, m = 0; j < used.length; j += g) {
+                members[m++] = used[j];
+            }
+            groupX[k] = search.optimize(members, xBest, 0.3, 10 * free.length + 10);
+        }
+        double gain = search.relativeSharpness(used, xBest);
+
+        List<ParameterEstimate> out = new ArrayList<>();
+        double[] estimated = p0.toArray();
+        for (Parameter p : Parameter.values()) {
+            int i = p.ordinal();
+            int f = indexOf(free, i);
+            if (f < 0) {
+                out.add(ParameterEstimate.notIdentifiable(p, why[i]));
+                continue;
+            }
+            double mean = 0;
+            for (double[] x : groupX) {
+                mean += search.value(i, x[f]);
+            }
+            mean /= g;
+            double var = 0;
+            for (double[] x : groupX) {
+                double d = search.value(i, x[f]) - mean;
+                var += d * d;
+            }
+            double sigma = Math.sqrt(var / (g - 1) / g);
+            double value = best.get(i);
+            double displayScale = i == 3 ? 1e-3 : 1;
+            double limit = i == 4 ? MAX_UNCERTAINTY[i] * p0.focalPx() : MAX_UNCERTAINTY[i];
+            if (sigma * displayScale > limit) {
+                out.add(ParameterEstimate.notIdentifiable(p, String.format(Locale.ROOT,
+                        "the %d disjoint groups of windows disagree (one sigma %.3g %s, limit %.3g)", g,
+                        sigma * displayScale, p.unit(), limit)));
+                continue;
+            }
+            estimated[i] = value;
+            out.add(ParameterEstimate.of(p, value * displayScale, sigma * displayScale));
+        }
+        CalibrationParameters applied = CalibrationParameters.of(estimated);
+        String gravity = GravityCheck.describe(rec, p0, applied);
+        if (progress != null) {
+            progress.accept(1.0);
+        }
+        String msg = String.format(Locale.ROOT, "contrast maximization over %d windows of %d ms (%d events; %d "
+                + "evaluations, %d more for the uncertainty over %d groups): S_G of the windows x%.4f", used.length,
+                settings.windowUs() / 1000, events, mainEvaluations, search.evaluations - mainEvaluations, g, gain);
+        return new MotionCalibration(true, msg, List.copyOf(out), p0, applied, gain, used.length, events,
+                search.evaluations, gravity);
+    }
+
+    private int[] freeParameters(String[] why) {
+        int n = 0;
+        for (String w : why) {
+            if (w == null) {
+                n++;
+            }
+        }
+        int[] free = new int[n];
+        for (int i = 0, k = 0; i < why.length; i++) {
+            if (why[i] == null) {
+                free[k++] = i;
+            }
+        }
+        return free;
+    }
+
+    private static int indexOf(int[] a, int v) {
+        for (int i = 0; i < a.length; i++) {
+            if (a[i] == v) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * Window starts: non-overlapping windows inside the span covered by both events and IMU (less the
+     * delay search range at each end), at most {@link Settings#maxWindows}, spread evenly.
+     */
+    long[] chooseWindows(CalibrationRecording rec) {
+        if (rec.eventCount < 2 || rec.imuCount < 2) {
+            return new long[0];
+        }
+        long margin = settings.maxDelayUs() + 2000;
+        long from = Math.max(rec.firstEventUs(), rec.imuTimestampUs[0] + margin);
+        long to = Math.min(rec.lastEventUs(), rec.imuTimestampUs[rec.imuCount - 1] - margin);
+        long w = settings.windowUs();
+        long fit = to - from < w ? 0 : (to - from) / w;
+        int k = (int) Math.min(fit, settings.maxWindows());
+        long[] starts = new long[k];
+        if (k == 1) {
+            starts[0] = from;
+        }
+        for (int i = 0; k > 1 && i < k; i++) {
+            starts[i] = from + (long) Math.floor((double) i * (to - from - w) / (k - 1));
+        }
+        return starts;
+    }
+
+    /** How the camera moved over the used windows (bias taken as the start's). */
+    private record Motion(double panTiltSpreadDegPerS, double rollSpreadDegPerS, double angularAccelerationDegPerS2) {}
+
+    private static Motion motionOf(CalibrationRecording rec, ContrastObjective obj, int[] used, CalibrationParameters p0) {
+        int n = used.length;
+        double[][] mean = new double[3][n];
+        double acc2 = 0;
+        int accN = 0;
+        for (int j = 0; j < n; j++) {
+            int w = used[j];
+            int i0 = rec.firstImuAtOrAfter(obj.windowStartUs(w));
+            int i1 = rec.firstImuAtOrAfter(obj.windowEndUs(w));
+            if (i1 <= i0) {
+                continue;
+            }
+            for (int i = i0; i < i1; i++) {
+                mean[0][j] += rec.gyroXDegPerS[i] - p0.biasXDegPerS();
+                mean[1][j] += rec.gyroYDegPerS[i] - p0.biasYDegPerS();
+                mean[2][j] += rec.gyroZDegPerS[i] - p0.biasZDegPerS();
+            }
+            for (int a = 0; a < 3; a++) {
+                mean[a][j] /= i1 - i0;
+            }
+            // Angular acceleration from the rate change over the window (the gyro noise averages out).
+            int h = Math.max(1, (i1 - i0) / 4);
+            double dt = (rec.imuTimestampUs[i1 - 1] - rec.imuTimestampUs[i0]) * 1e-6 * 0.75;
+            if (dt > 0 && i1 - i0 >= 4) {
+                double d2 = 0;
+                double[][] g = {rec.gyroXDegPerS, rec.gyroYDegPerS, rec.gyroZDegPerS};
+                for (double[] axis : g) {
+                    double first = 0;
+                    double last = 0;
+                    for (int i = 0; i < h; i++) {
+                        first += axis[i0 + i];
+                        last += axis[i1 - 1 - i];
+                    }
+                    double d = (last - first) / h / dt;
+                    d2 += d * d;
+                }
+                acc2 += d2;
+                accN++;
+            }
+        }
+        double sx = spread(mean[0]);
+        double sy = spread(mean[1]);
+        double sz = spread(mean[2]);
+        return new Motion(Math.sqrt(sx * sx + sy * sy), sz, accN == 0 ? 0 : Math.sqrt(acc2 / accN));
+    }
+
+    private static double spread(double[] v) {
+        double m = 0;
+        for (double x : v) {
+            m += x;
+        }
+        m /= v.length;
+        double s = 0;
+        for (double x : v) {
+            s += (x - m) * (x - m);
+        }
+        return Math.sqrt(s / Math.max(1, v.length - 1));
+    }
+
+    /**
+     * The optimization over the free parameters in scaled units: 1 unit is 1 deg/s of bias, 1 ms of
+     * delay, 1 % of the start focal length, 1 px of principal point.
+     */
+    private static final class Search {
+        private final ContrastObjective objective;
+        private final CalibrationParameters p0;
+        private final int[] free;
+        private final DoubleConsumer progress;
+        private final BooleanSupplier cancelled;
+        private final double expectedEvaluations;
+        private final double[] reference;
+        private final double[] values;
+        private final double delayBoundMs;
+        private int evaluations;
+
+        Search(ContrastObjective objective, CalibrationParameters p0, int[] free, double delayBoundMs,
+                DoubleConsumer progress, BooleanSupplier cancelled, double expectedEvaluations) {
+            this.objective = objective;
+            this.delayBoundMs = delayBoundMs;
+            this.p0 = p0;
+            this.free = free;
+            this.progress = progress;
+            this.cancelled = cancelled;
+            this.expectedEvaluations = expectedEvaluations;
+            this.reference = new double[objective.windowCount()];
+            this.values = new double[objective.windowCount()];
+            objective.windowValues(p0, reference);
+        }
+
+        /** Parameter i's value (its own units: deg/s, us, px) for scaled coordinate u. */
+        double value(int i, double u) {
+            return switch (i) {
+                case 3 -> p0.imuDelayUs() + 1000 * u;
+                case 4 -> p0.focalPx() * (1 + 0.01 * u);
+                default -> p0.get(i) + u;
+            };
+        }
+
+        CalibrationParameters parameters(double[] x) {
+            double[] v = p0.toArray();
+            for (int k = 0; k < free.length; k++) {
+                v[free[k]] = value(free[k], x[k]);
+            }
+            return CalibrationParameters.of(v);
+        }
+
+        /** Mean over the windows of S_G relative to the start. */
+        double relativeSharpness(int[] windows, double[] x) {
+            if (cancelled != null && cancelled.getAsBoolean()) {
+                throw new CancellationException("calibration cancelled");
+            }
+            objective.windowValues(parameters(x), windows, values);
+            evaluations++;
+            if (progress != null) {
+                progress.accept(Math.min(0.99, evaluations / expectedEvaluations));
+            }
+            double sum = 0;
+            int n = 0;
+            for (int j = 0; j < windows.length; j++) {
+                double v = values[j];
+                double r = reference[windows[j]];
+                if (v > 0 && r > 0) {
+                    sum += v / r;
+                    n++;
+                }
+            }
+            return n == 0 ? 0 : sum / n;
+        }
+
+        double[] optimize(int[] windows, double[] start, double radius, int maxEval) {
+            int n = free.length;
+            double[] lo = new double[n];
+            double[] hi = new double[n];
+            for (int k = 0; k < n; k++) {
+                int i = free[k];
+                double b = switch (i) {
+                    case 3 -> 0; // set below from the delay range
+                    case 4 -> 100 * FOCAL_BOUND_FRACTION;
+                    case 5, 6 -> PRINCIPAL_BOUND_PX;
+                    default -> BIAS_BOUND_DEG_PER_S;
+                };
+                if (i == 3) {
+                    b = Math.max(3 * radius, delayBoundMs);
+                }
+                lo[k] = -b;
+                hi[k] = b;
+            }
+            double[] x = start.clone();
+            for (int k = 0; k < n; k++) {
+                x[k] = Math.max(lo[k] + 1e-9, Math.min(hi[k] - 1e-9, x[k]));
+            }
+            BOBYQAOptimizer opt = new BOBYQAOptimizer(2 * n + 1, radius, STOP_RADIUS);
+            double[] best = x.clone();
+            double[] bestValue = {Double.NEGATIVE_INFINITY};
+            ObjectiveFunction f = new ObjectiveFunction(v -> {
+                double s = relativeSharpness(windows, v);
+                if (s > bestValue[0]) {
+                    bestValue[0] = s;
+                    System.arraycopy(v, 0, best, 0, n);
+                }
+                return s;
+            });
+            try {
+                PointValuePair r = opt.optimize(new MaxEval(maxEval), GoalType.MAXIMIZE, new InitialGuess(x),
+                        new SimpleBounds(lo, hi), f);
+                return r.getValue() >= bestValue[0] ? r.getPoint() : best;
+            } catch (MathIllegalStateException outOfEvaluations) {
+                return best; // the best point seen within the budget
+            }
+        }
+
+    }
+}
