@@ -97,6 +97,19 @@ public final class StabilizerOptions {
         return c;
     }
 
+    /**
+     * The self-calibration's settings: a parameter the user set explicitly (--fx/--focal-mm, --cx/--cy,
+     * --imu-delay-ms) is kept as given, not estimated.
+     */
+    public io.github.imusteadicam.core.calibration.MotionCalibrator.Settings calibrationSettings(
+            picocli.CommandLine.ParseResult given) {
+        boolean focal = !(given.hasMatchedOption("--fx") || given.hasMatchedOption("--fy")
+                || given.hasMatchedOption("--focal-mm"));
+        boolean centre = !(given.hasMatchedOption("--cx") || given.hasMatchedOption("--cy"));
+        boolean delay = !given.hasMatchedOption("--imu-delay-ms");
+        return io.github.imusteadicam.core.calibration.MotionCalibrator.Settings.defaults().withEstimated(delay, focal, centre);
+    }
+
     /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */
     public static double pitchForSize(int widthPx, int heightPx) {
         SensorPreset p = SensorPreset.forSize(widthPx, heightPx);

@@ -6,7 +6,7 @@ import picocli.CommandLine.Command;
 /** The `steadicam` command: stabilize, inspect and report on event-camera recordings. */
 @Command(name = "steadicam", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Gyro-based stabilization of DVS/DAVIS event recordings.",
-        subcommands = {StabilizeCommand.class, InfoCommand.class, ReportCommand.class, SimulateCommand.class, DemoCommand.class, DevicesCommand.class, JaerCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {StabilizeCommand.class, CalibrateCommand.class, InfoCommand.class, ReportCommand.class, SimulateCommand.class, DemoCommand.class, DevicesCommand.class, JaerCommand.class, CommandLine.HelpCommand.class})
 public final class SteadicamCli implements Runnable {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;

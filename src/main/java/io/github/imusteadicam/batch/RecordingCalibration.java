@@ -1,0 +1,87 @@
+package io.github.imusteadicam.batch;
+
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.calibration.CalibrationCollector;
+import io.github.imusteadicam.core.calibration.CalibrationRecording;
+import io.github.imusteadicam.core.calibration.MotionCalibration;
+import io.github.imusteadicam.core.calibration.MotionCalibrator;
+import io.github.imusteadicam.core.calibration.OutputSharpness;
+import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingReader;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.function.DoubleConsumer;
+
+/**
+ * Self-calibration of one recording file: its first {@code seconds} go into the core's
+ * {@link CalibrationCollector}, {@link MotionCalibrator} estimates from them, and {@link OutputSharpness}
+ * compares the stabilized output with the start and the estimated parameters, which decides whether the
+ * estimate is applied ({@link Result#chosen}).
+ */
+public final class RecordingCalibration {
+    /** Seconds of a recording calibrated from by default. */
+    public static final double DEFAULT_SECONDS = 10;
+    static final int MAX_EVENTS = 4 << 20;
+    static final int MAX_IMU_SAMPLES = 1 << 17;
+
+    /**
+     * @param calibration the estimate
+     * @param sharpness the output's S_G with the start and with the estimate
+     * @param applied true when the estimate is used (it is ok and no less sharp than the start)
+     * @param chosen the configuration to stabilize with: the estimate applied, or the start
+     * @param collectedEvents events read for the calibration
+     * @param collectedSeconds span of those events, s
+     * @param readNs time to read them, ns
+     * @param estimateNs time to estimate, ns
+     */
+    public record Result(MotionCalibration calibration, OutputSharpness sharpness, boolean applied,
+            StabilizerConfig chosen, int collectedEvents, double collectedSeconds, long readNs, long estimateNs) {
+
+        /** One sentence on whether the estimate is used and why. */
+        public String decision() {
+            if (!calibration.ok()) {
+                return "not applied: " + calibration.message() + "; the given parameters are used";
+            }
+            return applied ? "applied: the output is at least as sharp as with the given parameters"
+                    : "NOT applied: it makes the output less sharp than the given parameters (" + sharpness.describe() + ")";
+        }
+    }
+
+    private RecordingCalibration() {}
+
+    /** Reads up to {@code seconds} of {@code file} into a calibration recording (camera axes of {@code config}). */
+    public static CalibrationRecording collect(Path file, StabilizerConfig config, double seconds) throws IOException {
+        CameraGeometry cam = config.camera();
+        CalibrationCollector c = new CalibrationCollector(cam.widthPx(), cam.heightPx(), config.axisMapping(), MAX_EVENTS,
+                MAX_IMU_SAMPLES, Math.round(seconds * 1e6));
+        try (RecordingReader r = RecordingFiles.open(file)) {
+            RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+            while (!c.isFull() && r.read(chunk)) {
+                c.addImu(chunk.imu);
+                c.addEvents(chunk.events);
+            }
+        }
+        return c.snapshot();
+    }
+
+    /**
+     * Calibrates {@code file} starting from {@code start} (whose camera and axes match the file).
+     *
+     * @param progress told 0..1 during the estimate, or null
+     */
+    public static Result run(Path file, StabilizerConfig start, double seconds, MotionCalibrator.Settings settings,
+            DoubleConsumer progress) throws IOException {
+        long t0 = System.nanoTime();
+        CalibrationRecording rec = collect(file, start, seconds);
+        long t1 = System.nanoTime();
+        MotionCalibration m = new MotionCalibrator(settings).estimate(rec, start, progress, null);
+        long t2 = System.nanoTime();
+        StabilizerConfig estimated = m.applyTo(start);
+        OutputSharpness s = OutputSharpness.measure(rec, start, estimated, OutputSharpness.DEFAULT_WINDOWS_US);
+        boolean applied = m.ok() && s.estimateNotWorse();
+        return new Result(m, s, applied, applied ? estimated : start.copy(), rec.eventCount, rec.eventSpanS(), t1 - t0,
+                t2 - t1);
+    }
+}

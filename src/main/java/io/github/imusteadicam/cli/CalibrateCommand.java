@@ -1,0 +1,184 @@
+package io.github.imusteadicam.cli;
+
+import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.RecordingCalibration;
+import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.calibration.CalibrationParameters;
+import io.github.imusteadicam.core.calibration.CameraCalibration;
+import io.github.imusteadicam.core.calibration.ImuCalibration;
+import io.github.imusteadicam.core.calibration.MotionCalibration;
+import io.github.imusteadicam.core.calibration.MotionCalibrator;
+import io.github.imusteadicam.core.calibration.OutputSharpness;
+import io.github.imusteadicam.core.calibration.ParameterEstimate;
+import io.github.imusteadicam.core.camera.LensDistortion;
+import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.io.calibration.DvCalibrationFiles;
+import io.github.imusteadicam.report.Json;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code steadicam calibrate IN [-o calib.json]}: estimate the gyro bias, IMU delay and camera from a moving recording. */
+@Command(name = "calibrate", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Estimate the gyro bias, the IMU delay, the focal length and the principal point from a recording in "
+                + "which the camera moves, by contrast maximization; print each with its uncertainty, or why the "
+                + "recording cannot give it, and the output's S_G with the given and the estimated parameters.",
+                "With -o, write the estimate as a DV calibration (dv-processing JSON 2.0)."},
+        sortOptions = false)
+public final class CalibrateCommand implements Callable<Integer> {
+    @Parameters(paramLabel = "IN", description = "a recording with IMU (.aedat, .aedat3, .aedat4)")
+    Path input;
+
+    @Option(names = {"-o", "--output"}, paramLabel = "calib.json", description = "write the estimate as DV calibration JSON "
+            + "(never over an existing file)")
+    Path output;
+
+    @Option(names = "--json", description = "print JSON instead of text")
+    boolean json;
+
+    @Option(names = "--seconds", description = "seconds of the recording to calibrate from (default: ${DEFAULT-VALUE})",
+            defaultValue = "10")
+    double seconds;
+
+    @Option(names = "--window-ms", description = "length of each contrast window, ms (default: ${DEFAULT-VALUE})",
+            defaultValue = "50")
+    double windowMs;
+
+    @Mixin
+    StabilizerOptions stabilizer;
+
+    @Mixin
+    DebugOption debugOption;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        if (!Files.isRegularFile(input)) {
+            throw new UsageException(Files.exists(input) ? "input is not a file: " + input : "input not found: " + input);
+        }
+        if (output != null && Files.exists(output)) {
+            throw new UsageException("output exists, will not overwrite it: " + output);
+        }
+        if (!(seconds > 0) || !(windowMs >= 1)) {
+            throw new UsageException("--seconds must be > 0 and --window-ms at least 1");
+        }
+        StabilizerConfig start;
+        try (RecordingReader r = RecordingFiles.open(input)) {
+            RecordingInfo info = r.info();
+            FileStabilization.checkStreams(input, info, false);
+            start = stabilizer.toConfig(info.widthPx(), info.heightPx(), StabilizerOptions.pitchForSize(info.widthPx(),
+                    info.heightPx()), info.gyroAxes());
+        }
+        MotionCalibrator.Settings settings = stabilizer.calibrationSettings(spec.commandLine().getParseResult())
+                .withWindowUs(Math.round(windowMs * 1000));
+        RecordingCalibration.Result r = RecordingCalibration.run(input, start, seconds, settings, null);
+        MotionCalibration m = r.calibration();
+        PrintWriter out = spec.commandLine().getOut();
+        String wrote = null;
+        if (output != null && m.ok()) {
+            DvCalibrationFiles.write(output, calibrationOf(m, r.chosen().axisMapping().matrix(), start));
+            wrote = output.toString();
+        }
+        out.print(json ? Json.write(toMap(r, wrote)) : text(r, wrote));
+        out.flush();
+        if (!m.ok()) {
+            spec.commandLine().getErr().println("steadicam calibrate: " + input + ": " + m.message()
+                    + (output != null ? " (no calibration written)" : ""));
+            return ExitCodes.FAILURE;
+        }
+        return ExitCodes.OK;
+    }
+
+    /** The estimate as a camera calibration: intrinsics in force (estimated where identifiable), no distortion. */
+    static CameraCalibration calibrationOf(MotionCalibration m, double[] imuToCamera, StabilizerConfig start) {
+        CalibrationParameters p = m.estimated();
+        StabilizerConfig c = m.applyTo(start);
+        boolean bias = m.estimate(MotionCalibrator.Parameter.BIAS_X).identifiable()
+                && m.estimate(MotionCalibrator.Parameter.BIAS_Y).identifiable()
+                && m.estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable();
+        boolean delay = m.estimate(MotionCalibrator.Parameter.IMU_DELAY).identifiable();
+        ImuCalibration imu = new ImuCalibration(imuToCamera,
+                bias ? new double[] {p.biasXDegPerS(), p.biasYDegPerS(), p.biasZDegPerS()} : null,
+                delay ? Math.round(p.imuDelayUs()) : null);
+        return CameraCalibration.of(null, c.camera(), LensDistortion.NONE).withImu(imu);
+    }
+
+    private String text(RecordingCalibration.Result r, String wrote) {
+        MotionCalibration m = r.calibration();
+        StringBuilder b = new StringBuilder();
+        b.append(String.format(Locale.ROOT, "calibrate %s: %,d events over %.2f s (read %.2f s, estimate %.2f s)%n",
+                input, r.collectedEvents(), r.collectedSeconds(), r.readNs() * 1e-9, r.estimateNs() * 1e-9));
+        b.append(m.message()).append(System.lineSeparator());
+        for (ParameterEstimate e : m.estimates()) {
+            b.append("  ").append(e.describe()).append(System.lineSeparator());
+        }
+        b.append(m.gravityCheck()).append(System.lineSeparator());
+        OutputSharpness s = r.sharpness();
+        b.append(s.describe()).append(System.lineSeparator());
+        b.append("estimate ").append(r.decision()).append(System.lineSeparator());
+        if (wrote != null) {
+            b.append("wrote ").append(wrote).append(" (DV calibration JSON; values not identifiable are the given ones)")
+                    .append(System.lineSeparator());
+        }
+        return b.toString();
+    }
+
+    private Map<String, Object> toMap(RecordingCalibration.Result r, String wrote) {
+        MotionCalibration m = r.calibration();
+        Map<String, Object> o = new LinkedHashMap<>();
+        o.put("file", input.toString());
+        o.put("ok", m.ok());
+        o.put("message", m.message());
+        o.put("events", r.collectedEvents());
+        o.put("seconds", r.collectedSeconds());
+        o.put("estimateSeconds", r.estimateNs() * 1e-9);
+        List<Object> est = new ArrayList<>();
+        for (ParameterEstimate e : m.estimates()) {
+            Map<String, Object> p = new LinkedHashMap<>();
+            p.put("parameter", e.parameter().label());
+            p.put("unit", e.parameter().unit());
+            p.put("identifiable", e.identifiable());
+            if (e.identifiable()) {
+                p.put("value", e.value());
+                p.put("uncertainty", e.uncertainty());
+            } else {
+                p.put("reason", e.reason());
+            }
+            est.add(p);
+        }
+        o.put("estimates", est);
+        o.put("gravityCheck", m.gravityCheck());
+        OutputSharpness s = r.sharpness();
+        List<Object> sg = new ArrayList<>();
+        for (int k = 0; k < s.windowUs().length; k++) {
+            Map<String, Object> w = new LinkedHashMap<>();
+            w.put("windowMs", s.windowUs()[k] / 1000.0);
+            w.put("raw", s.rawSg()[k]);
+            w.put("start", s.startSg()[k]);
+            w.put("estimate", s.estimateSg()[k]);
+            sg.add(w);
+        }
+        o.put("sharpness", sg);
+        o.put("applied", r.applied());
+        o.put("decision", r.decision());
+        if (wrote != null) {
+            o.put("wrote", wrote);
+        }
+        return o;
+    }
+}
