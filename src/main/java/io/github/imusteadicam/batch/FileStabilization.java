@@ -2,6 +2,8 @@ package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.calibration.MotionCalibrator;
+import io.github.imusteadicam.core.calibration.ParameterEstimate;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.Aedat2Reader;
@@ -36,6 +38,8 @@ public final class FileStabilization {
      * @param passThroughWithoutImu copy the events unchanged when the recording has no IMU samples
      * @param holdBack keep events newer than the newest IMU sample until the next chunk (see {@link ChunkStabilizer})
      * @param progressBytes told the reader's byte position after each chunk, or null
+     * @param autoCalibrate self-calibrate from the recording first (then stabilize with the estimate when it
+     *     does not make the output less sharp), or null for no self-calibration
      */
     public record Settings(
             String outputFormat,
@@ -43,7 +47,8 @@ public final class FileStabilization {
             long[] calibrationSegmentUs,
             boolean passThroughWithoutImu,
             boolean holdBack,
-            LongConsumer progressBytes) {}
+            LongConsumer progressBytes,
+            MotionCalibrator.Settings autoCalibrate) {}
 
     private FileStabilization() {}
 
@@ -63,6 +68,18 @@ public final class FileStabilization {
         }
         if (s.calibrationSegmentUs() != null) {
             notes.add(calibrateFrom(in, config, s.calibrationSegmentUs()));
+        }
+        if (s.autoCalibrate() != null && info0Imu(in)) {
+            RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,
+                    s.autoCalibrate(), null);
+            notes.add("--auto-calibrate: " + cal.calibration().message());
+            for (ParameterEstimate e : cal.calibration().estimates()) {
+                notes.add("  " + e.describe());
+            }
+            notes.add("  " + cal.calibration().gravityCheck());
+            notes.add("  " + cal.sharpness().describe());
+            notes.add("  estimate " + cal.decision());
+            config = cal.chosen();
         }
         Path temp = OutputFiles.createTemp(out);
         try {
@@ -94,6 +111,13 @@ public final class FileStabilization {
         double[] b = cal.biasDegPerS();
         config.setBiasDegPerS(b[0], b[1], b[2]);
         return seg + ": " + cal.message();
+    }
+
+    /** True when the recording has an IMU stream to calibrate with. */
+    private static boolean info0Imu(Path in) throws IOException {
+        try (RecordingReader r = RecordingFiles.open(in)) {
+            return r.info().hasImu();
+        }
     }
 
     /** Refuses a recording without an event stream, or without IMU unless allowed. */

@@ -34,10 +34,12 @@ public final class RecordingCalibration {
      * @param collectedEvents events read for the calibration
      * @param collectedSeconds span of those events, s
      * @param readNs time to read them, ns
-     * @param estimateNs time to estimate, ns
+     * @param estimateNs time to estimate, ns (wall clock)
+     * @param estimateCpuNs CPU time of the estimating thread, ns (the estimate runs on one thread)
      */
     public record Result(MotionCalibration calibration, OutputSharpness sharpness, boolean applied,
-            StabilizerConfig chosen, int collectedEvents, double collectedSeconds, long readNs, long estimateNs) {
+            StabilizerConfig chosen, int collectedEvents, double collectedSeconds, long readNs, long estimateNs,
+            long estimateCpuNs) {
 
         /** One sentence on whether the estimate is used and why. */
         public String decision() {
@@ -75,13 +77,16 @@ public final class RecordingCalibration {
             DoubleConsumer progress) throws IOException {
         long t0 = System.nanoTime();
         CalibrationRecording rec = collect(file, start, seconds);
+        java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        long c1 = threads.getCurrentThreadCpuTime();
         long t1 = System.nanoTime();
         MotionCalibration m = new MotionCalibrator(settings).estimate(rec, start, progress, null);
         long t2 = System.nanoTime();
+        long c2 = threads.getCurrentThreadCpuTime();
         StabilizerConfig estimated = m.applyTo(start);
         OutputSharpness s = OutputSharpness.measure(rec, start, estimated, OutputSharpness.DEFAULT_WINDOWS_US);
         boolean applied = m.ok() && s.estimateNotWorse();
         return new Result(m, s, applied, applied ? estimated : start.copy(), rec.eventCount, rec.eventSpanS(), t1 - t0,
-                t2 - t1);
+                t2 - t1, c2 - c1);
     }
 }

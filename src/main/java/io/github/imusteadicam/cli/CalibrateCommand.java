@@ -121,8 +121,9 @@ public final class CalibrateCommand implements Callable<Integer> {
     private String text(RecordingCalibration.Result r, String wrote) {
         MotionCalibration m = r.calibration();
         StringBuilder b = new StringBuilder();
-        b.append(String.format(Locale.ROOT, "calibrate %s: %,d events over %.2f s (read %.2f s, estimate %.2f s)%n",
-                input, r.collectedEvents(), r.collectedSeconds(), r.readNs() * 1e-9, r.estimateNs() * 1e-9));
+        b.append(String.format(Locale.ROOT, "calibrate %s: %,d events over %.2f s (read %.2f s, estimate %.2f s, of "
+                + "which %.2f s CPU on one thread)%n", input, r.collectedEvents(), r.collectedSeconds(), r.readNs() * 1e-9,
+                r.estimateNs() * 1e-9, r.estimateCpuNs() * 1e-9));
         b.append(m.message()).append(System.lineSeparator());
         for (ParameterEstimate e : m.estimates()) {
             b.append("  ").append(e.describe()).append(System.lineSeparator());
@@ -147,6 +148,7 @@ public final class CalibrateCommand implements Callable<Integer> {
         o.put("events", r.collectedEvents());
         o.put("seconds", r.collectedSeconds());
         o.put("estimateSeconds", r.estimateNs() * 1e-9);
+        o.put("estimateCpuSeconds", r.estimateCpuNs() * 1e-9);
         List<Object> est = new ArrayList<>();
         for (ParameterEstimate e : m.estimates()) {
             Map<String, Object> p = new LinkedHashMap<>();

@@ -63,6 +63,11 @@ public final class StabilizeCommand implements Callable<Integer> {
                     + "rather than extrapolated (default: on)")
     boolean holdBack;
 
+    @Option(names = "--auto-calibrate", description = "estimate the gyro bias, IMU delay, focal length and principal point "
+            + "from the recording's motion first (see 'steadicam calibrate'), then stabilize with the estimate; an "
+            + "estimate that makes the output less sharp is reported and not applied")
+    boolean autoCalibrate;
+
     @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
     boolean progress;
 
@@ -91,6 +96,9 @@ public final class StabilizeCommand implements Callable<Integer> {
         if (stabilizer.calibrateFrom != null && stabilizer.biasDegPerS != null) {
             throw new UsageException("give either --bias or --calibrate-from, not both");
         }
+        if (autoCalibrate && (stabilizer.calibrateFrom != null || stabilizer.biasDegPerS != null)) {
+            throw new UsageException("--auto-calibrate estimates the bias: give it without --bias or --calibrate-from");
+        }
         long[] segment = stabilizer.calibrationSegmentUs();
         stabilizer.toConfig(240, 180, 18.5, io.github.imusteadicam.core.imu.AxisMapping.IDENTITY); // bad values fail here, before any output
         List<Path> outputs = OutputPlan.plan(inputs, output, suffix, format, force);
@@ -101,6 +109,8 @@ public final class StabilizeCommand implements Callable<Integer> {
         }
         boolean showBar = !quiet && (progress || System.console() != null);
         Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
+        io.github.imusteadicam.core.calibration.MotionCalibrator.Settings calibration = autoCalibrate
+                ? stabilizer.calibrationSettings(spec.commandLine().getParseResult()) : null;
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
         long start = System.nanoTime();
@@ -110,7 +120,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
                 FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
-                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes));
+                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), calibration);
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
             for (int i = 0; i < futures.size(); i++) {

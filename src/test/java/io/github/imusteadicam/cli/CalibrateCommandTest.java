@@ -1,0 +1,71 @@
+package io.github.imusteadicam.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.imusteadicam.core.calibration.CameraCalibration;
+import io.github.imusteadicam.io.calibration.DvCalibrationFiles;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code steadicam calibrate} on the real translBoxes recording, and its refusals. */
+class CalibrateCommandTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void calibratesTranslBoxesAndWritesADvCalibration() throws Exception {
+        Path out = tmp.resolve("calib.json");
+        CliRun r = CliRun.of("calibrate", CliRun.translBoxes().toString(), "-o", out.toString());
+        System.out.print(r.out());
+        assertEquals(ExitCodes.OK, r.exitCode(), r.toString());
+        String text = r.out();
+        assertTrue(text.contains("gyro bias x: "), text);
+        // a slow pan without roll: no number for the principal point, with the reason
+        assertTrue(text.contains("principal point x: not identifiable: no roll"), text);
+        assertTrue(text.contains("focal length: not identifiable: no varying pan or tilt"), text);
+        assertTrue(text.contains("S_G gain over the raw events at 100 ms: start x"), text);
+        assertTrue(text.contains("at 300 ms: start x"), text);
+        assertTrue(Files.isRegularFile(out));
+        CameraCalibration c = DvCalibrationFiles.read(out).calibration();
+        assertEquals(240, c.widthPx());
+        assertEquals(180, c.heightPx());
+        assertTrue(c.imu().isPresent());
+    }
+
+    @Test
+    void refusesToOverwriteAnOutput() throws Exception {
+        Path out = tmp.resolve("calib.json");
+        Files.writeString(out, "{}");
+        CliRun r = CliRun.of("calibrate", CliRun.translBoxes().toString(), "-o", out.toString());
+        assertEquals(ExitCodes.USAGE, r.exitCode(), r.toString());
+        assertTrue(r.err().contains("will not overwrite"), r.err());
+        assertEquals("{}", Files.readString(out));
+    }
+
+    @Test
+    void aRecordingTooShortToCalibrateGetsAMessageAndNoFile() throws Exception {
+        Path out = tmp.resolve("calib.json");
+        CliRun r = CliRun.of("calibrate", CliRun.translBoxes().toString(), "--seconds", "0.2", "-o", out.toString());
+        assertEquals(ExitCodes.FAILURE, r.exitCode(), r.toString());
+        assertTrue(r.err().contains("too short to calibrate"), r.err());
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void stabilizeAutoCalibrateEstimatesThenStabilizesAndSaysWhetherItApplied() throws Exception {
+        Path out = tmp.resolve("auto.aedat");
+        CliRun r = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", out.toString(), "--auto-calibrate");
+        System.out.print(r.out());
+        assertEquals(ExitCodes.OK, r.exitCode(), r.toString());
+        assertTrue(r.out().contains("--auto-calibrate: contrast maximization over"), r.out());
+        assertTrue(r.out().contains("estimate applied") || r.out().contains("estimate NOT applied"), r.out());
+        assertTrue(Files.size(out) > 0);
+        CliRun both = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", tmp.resolve("b.aedat").toString(),
+                "--auto-calibrate", "--bias", "1,0,0");
+        assertEquals(ExitCodes.USAGE, both.exitCode(), both.toString());
+    }
+}
