@@ -24,6 +24,7 @@
     <usb4java.version>1.3.0</usb4java.version>
     <jogl.version>2.6.0</jogl.version>
     <jmh.version>1.37</jmh.version>
+    <hipparchus.version>3.1</hipparchus.version>
     <commons-compress.version>1.28.0</commons-compress.version>
     <!-- DV calibration files (io/calibration). jAER ships gson 2.8.2 in lib/ and the plugin jar does not
          bundle libraries, so io/calibration uses only API that 2.8.2 already has (JsonReader, TypeAdapter). -->
@@ -62,6 +63,12 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-compress</artifactId>
       <version>${commons-compress.version}</version>
+    </dependency>
+    <dependency>
+      <!-- derivative-free optimizer (BOBYQA) of the self-calibration, core/calibration only -->
+      <groupId>org.hipparchus</groupId>
+      <artifactId>hipparchus-optim</artifactId>
+      <version>${hipparchus.version}</version>
     </dependency>
     <dependency>
       <groupId>com.google.code.gson</groupId>
