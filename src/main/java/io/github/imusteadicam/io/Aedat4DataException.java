@@ -4,7 +4,7 @@ package io.github.imusteadicam.io;
  * Damaged packet content found while decompressing or decoding a payload. The reader turns it into a
  * {@link RecordingFormatException} that names the file and the packet's byte offset.
  */
-final class Aedat4DataException extends Exception {
+class Aedat4DataException extends Exception {
     private static final long serialVersionUID = 1L;
 
     Aedat4DataException(String what) {

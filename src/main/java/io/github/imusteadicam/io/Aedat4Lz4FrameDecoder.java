@@ -38,6 +38,15 @@ final class Aedat4Lz4FrameDecoder {
 
     /** Decodes all frames in {@code src[off, off+len)} into {@code out} (from index 0); returns the size. */
     int decode(byte[] src, int off, int len, Aedat4ByteSink out) throws Aedat4DataException {
+        return decode(src, off, len, out, Integer.MAX_VALUE - 16);
+    }
+
+    /**
+     * As {@link #decode(byte[], int, int, Aedat4ByteSink)}; a frame whose header declares, or whose blocks
+     * decode to, more than {@code maxBytes} in all is refused with {@link Aedat4SizeLimitException}
+     * before its memory is allocated (the output grows by at most one block past the limit).
+     */
+    int decode(byte[] src, int off, int len, Aedat4ByteSink out, int maxBytes) throws Aedat4DataException {
         out.reset();
         int p = off;
         int end = off + len;
@@ -60,13 +69,13 @@ final class Aedat4Lz4FrameDecoder {
                 throw new Aedat4DataException(String.format(
                         "not an LZ4 frame at payload byte %d (magic 0x%08X)", p - off, magic));
             }
-            p = decodeFrame(src, p + 4, end, off, out);
+            p = decodeFrame(src, p + 4, end, off, out, len, maxBytes);
         }
         return out.size;
     }
 
-    private int decodeFrame(byte[] src, int descStart, int end, int off, Aedat4ByteSink out)
-            throws Aedat4DataException {
+    private int decodeFrame(byte[] src, int descStart, int end, int off, Aedat4ByteSink out, int payloadBytes,
+            int maxBytes) throws Aedat4DataException {
         need(descStart, 2, end, "LZ4 frame descriptor");
         int flg = src[descStart] & 0xFF;
         int bd = src[descStart + 1] & 0xFF;
@@ -97,7 +106,18 @@ final class Aedat4Lz4FrameDecoder {
             throw new Aedat4DataException(String.format(
                     "LZ4 frame header checksum mismatch (0x%02X, expected 0x%02X)", headerChecksum, expected));
         }
+        if (contentSize < -1 || (contentSize >= 0 && out.size + contentSize > maxBytes)) {
+            throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+        }
         int p = descStart + descLen + 1;
+        // a payload that could expand past the limit (LZ4 expands at most 255-fold) is measured first,
+        // reading only the compressed bytes, so that a bomb is refused without allocating its output
+        if (256L * (end - p) > (long) maxBytes - out.size) {
+            long decoded = decodedFrameSize(src, p, end, blockChecksum, maxBlock);
+            if (decoded > (long) maxBytes - out.size) {
+                throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+            }
+        }
         int frameStart = out.size;
         // once a linked block needed the previous block, the next ones will too: skip the fast attempt
         boolean useLinkedDecoder = false;
@@ -117,7 +137,15 @@ final class Aedat4Lz4FrameDecoder {
             if (blockChecksum && xxhash.hash(src, p, n, 0) != leInt(src, p + n)) {
                 throw new Aedat4DataException("LZ4 block checksum mismatch at payload byte " + (p - off));
             }
-            out.ensureCapacity(out.size + maxBlock);
+            if ((long) out.size + (stored ? n : 1) > maxBytes) {
+                throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+            }
+            // room for the block: its maximum, but never past the limit (+1, to see it crossed) and never
+            // more than n compressed bytes can hold (an LZ4 sequence expands at most 255-fold)
+            long toLimit = (long) maxBytes + 1 - out.size;
+            int room = (int) Math.min(maxBlock, Math.min(toLimit, 256L * n + 64));
+            boolean cutByLimit = room == toLimit && room < maxBlock;
+            out.ensureCapacity(out.size + room);
             if (stored) {
                 System.arraycopy(src, p, out.buf, out.size, n);
                 out.size += n;
@@ -125,17 +153,27 @@ final class Aedat4Lz4FrameDecoder {
                 boolean linked = !independent && out.size > frameStart;
                 if (!(linked && useLinkedDecoder)) {
                     try {
-                        out.size += blockDecoder.decompress(src, p, n, out.buf, out.size, maxBlock);
+                        out.size += blockDecoder.decompress(src, p, n, out.buf, out.size, room);
+                        checkLimit(out, payloadBytes, contentSize, maxBytes);
                         p += n + (blockChecksum ? 4 : 0);
                         continue;
                     } catch (LZ4Exception e) {
+                        if (cutByLimit) {
+                            throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+                        }
                         if (!linked) {
                             throw new Aedat4DataException("corrupt LZ4 block at payload byte " + (p - off) + ": " + e.getMessage(), e);
                         }
                     }
                 }
                 useLinkedDecoder = true;
-                decodeLinkedBlock(src, p, n, out, frameStart, maxBlock, off);
+                if (!decodeLinkedBlock(src, p, n, out, frameStart, room, off)) {
+                    if (cutByLimit) {
+                        throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+                    }
+                    throw new Aedat4DataException("LZ4 block at payload byte " + (p - off) + " decodes to more than " + room + " bytes");
+                }
+                checkLimit(out, payloadBytes, contentSize, maxBytes);
             }
             p += n + (blockChecksum ? 4 : 0);
         }
@@ -154,21 +192,85 @@ final class Aedat4Lz4FrameDecoder {
         return p;
     }
 
-    private static void decodeLinkedBlock(byte[] src, int p, int n, Aedat4ByteSink out, int frameStart,
-            int maxBlock, int off) throws Aedat4DataException {
+    /**
+     * The decompressed size of the frame's blocks from {@code p} on, from the block headers and the LZ4
+     * sequence lengths alone; stops at the first malformed part (decoding reports it), so it is a lower bound.
+     */
+    static long decodedFrameSize(byte[] src, int p, int end, boolean blockChecksum, int maxBlock) {
+        long total = 0;
+        while (end - p >= 4) {
+            int word = leInt(src, p);
+            p += 4;
+            int n = word & 0x7FFFFFFF;
+            if (word == 0 || n > maxBlock || end - p < n) {
+                break;
+            }
+            total += word < 0 ? n : decodedBlockSize(src, p, p + n);
+            p += n + (blockChecksum ? 4 : 0);
+        }
+        return total;
+    }
+
+    /** The decompressed size of one LZ4 block {@code src[p, end)}: the sum of its literal and match lengths. */
+    private static long decodedBlockSize(byte[] src, int p, int end) {
+        long total = 0;
+        int i = p;
+        while (i < end) {
+            int token = src[i++] & 0xFF;
+            long literals = token >>> 4;
+            if (literals == 15) {
+                int b;
+                do {
+                    if (i >= end) {
+                        return total;
+                    }
+                    b = src[i++] & 0xFF;
+                    literals += b;
+                } while (b == 255);
+            }
+            total += literals;
+            i += (int) Math.min(literals, end - i);
+            if (end - i < 2) {
+                break; // the last sequence has literals only
+            }
+            i += 2;
+            long match = (token & 15) + 4;
+            if ((token & 15) == 15) {
+                int b;
+                do {
+                    if (i >= end) {
+                        return total + match;
+                    }
+                    b = src[i++] & 0xFF;
+                    match += b;
+                } while (b == 255);
+            }
+            total += match;
+        }
+        return total;
+    }
+
+    private static void checkLimit(Aedat4ByteSink out, int payloadBytes, long contentSize, int maxBytes)
+            throws Aedat4SizeLimitException {
+        if (out.size > maxBytes) {
+            throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
+        }
+    }
+
+    /** Decodes one linked block into at most {@code room} bytes; false if it decodes to more (nothing else is wrong). */
+    private static boolean decodeLinkedBlock(byte[] src, int p, int n, Aedat4ByteSink out, int frameStart,
+            int room, int off) throws Aedat4DataException {
         int prefixStart = Math.max(frameStart, out.size - LINKED_WINDOW_BYTES);
         int start = out.size;
         try (BlockLZ4CompressorInputStream in =
                 new BlockLZ4CompressorInputStream(new Aedat4ByteArraySource(src, p, n))) {
             in.prefill(Arrays.copyOfRange(out.buf, prefixStart, start));
-            int limit = start + maxBlock;
+            int limit = start + room;
             int r;
-            while ((r = in.read(out.buf, out.size, limit - out.size)) > 0) {
+            while (out.size < limit && (r = in.read(out.buf, out.size, limit - out.size)) > 0) {
                 out.size += r;
             }
-            if (out.size == limit && in.read() >= 0) {
-                throw new Aedat4DataException("LZ4 block at payload byte " + (p - off) + " decodes to more than " + maxBlock + " bytes");
-            }
+            return !(out.size == limit && in.read() >= 0);
         } catch (IOException | RuntimeException e) {
             throw new Aedat4DataException("corrupt linked LZ4 block at payload byte " + (p - off) + ": " + e.getMessage(), e);
         }

@@ -30,8 +30,19 @@ final class Aedat4PayloadCodec implements Closeable {
 
     /** Decompresses {@code src[off, off+len)} into {@code out} from index 0; returns the size. */
     int decompress(byte[] src, int off, int len, Aedat4ByteSink out) throws Aedat4DataException {
+        return decompress(src, off, len, out, MAX_PAYLOAD_BYTES);
+    }
+
+    /**
+     * As {@link #decompress(byte[], int, int, Aedat4ByteSink)}, refusing with {@link Aedat4SizeLimitException}
+     * a payload that declares or decodes to more than {@code maxBytes}, before the memory is allocated.
+     */
+    int decompress(byte[] src, int off, int len, Aedat4ByteSink out, int maxBytes) throws Aedat4DataException {
         switch (compression) {
             case NONE:
+                if (len > maxBytes) {
+                    throw new Aedat4SizeLimitException(len, -1, maxBytes);
+                }
                 out.reset();
                 out.write(src, off, len);
                 return len;
@@ -40,22 +51,25 @@ final class Aedat4PayloadCodec implements Closeable {
                 if (lz4Decoder == null) {
                     lz4Decoder = new Aedat4Lz4FrameDecoder();
                 }
-                return lz4Decoder.decode(src, off, len, out);
+                return lz4Decoder.decode(src, off, len, out, maxBytes);
             default:
-                return decompressZstd(src, off, len, out);
+                return decompressZstd(src, off, len, out, maxBytes);
         }
     }
 
-    private int decompressZstd(byte[] src, int off, int len, Aedat4ByteSink out) throws Aedat4DataException {
+    private int decompressZstd(byte[] src, int off, int len, Aedat4ByteSink out, int maxBytes) throws Aedat4DataException {
         if (zstdDecoder == null) {
             zstdDecoder = new ZstdDecompressCtx();
         }
         long declared = Zstd.getFrameContentSize(src, off, len);
-        if (declared == -2 || declared > MAX_PAYLOAD_BYTES) {
-            throw new Aedat4DataException("not a ZSTD frame or an impossible content size (" + declared + ")");
+        if (declared == -2 || declared < -2) {
+            throw new Aedat4DataException("not a ZSTD frame (content size " + declared + ")");
+        }
+        if (declared > maxBytes) {
+            throw new Aedat4SizeLimitException(len, declared, maxBytes);
         }
         // frames written by streaming compressors do not declare their size: grow until it fits
-        int capacity = declared >= 0 ? (int) declared : Math.max(64 * 1024, len * 8);
+        int capacity = declared >= 0 ? (int) declared : (int) Math.min(maxBytes, Math.max(64 * 1024, len * 8L));
         while (true) {
             out.reset();
             out.ensureCapacity(capacity);
@@ -65,11 +79,14 @@ final class Aedat4PayloadCodec implements Closeable {
                 return n;
             } catch (ZstdException e) {
                 boolean tooSmall = String.valueOf(e.getMessage()).toLowerCase().contains("too small");
-                if (!tooSmall || capacity >= MAX_PAYLOAD_BYTES) {
+                if (tooSmall && capacity >= maxBytes) {
+                    throw new Aedat4SizeLimitException(len, declared, maxBytes);
+                }
+                if (!tooSmall) {
                     throw new Aedat4DataException("corrupt ZSTD payload: " + e.getMessage(), e);
                 }
                 zstdDecoder.reset();
-                capacity = (int) Math.min(MAX_PAYLOAD_BYTES, 2L * capacity);
+                capacity = (int) Math.min(maxBytes, 2L * capacity);
             }
         }
     }

@@ -267,6 +267,17 @@ public final class Aedat4Reader implements RecordingReader {
         if (size < 0 || size > Aedat4PayloadCodec.MAX_PAYLOAD_BYTES) {
             throw new RecordingFormatException(file, at, "packet size " + (size & 0xFFFFFFFFL) + " is not plausible");
         }
+        Aedat4Stream stream = streams.get(streamId);
+        if (stream == null) {
+            throw new RecordingFormatException(file, at, "packet for stream id " + streamId + ", which the header does not declare");
+        }
+        String type = stream.typeIdentifier();
+        int limit = stream.maxPacketBytes();
+        // no codec expands a payload that holds at most limit bytes past limit + limit/255 + a frame header
+        if (size > limit + limit / 255 + 1024) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type,
+                    Aedat4SizeLimitException.compressedSize(size, limit)));
+        }
         if (payloadAt + size > fileSizeBytes) {
             throw new RecordingFormatException(file, at, "truncated packet payload: stream " + streamId + " packet of "
                     + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt));
@@ -274,11 +285,6 @@ public final class Aedat4Reader implements RecordingReader {
         if (payloadAt + size > dataEnd) {
             throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
         }
-        Aedat4Stream stream = streams.get(streamId);
-        if (stream == null) {
-            throw new RecordingFormatException(file, at, "packet for stream id " + streamId + ", which the header does not declare");
-        }
-        String type = stream.typeIdentifier();
         if (options.skipFrames && Aedat4Stream.FRAME.equals(type)) {
             position = payloadAt + size;
             return false;
@@ -288,7 +294,7 @@ public final class Aedat4Reader implements RecordingReader {
         }
         readFully(ByteBuffer.wrap(compressed, 0, size), payloadAt);
         try {
-            int n = codec.decompress(compressed, 0, size, raw);
+            int n = codec.decompress(compressed, 0, size, raw, limit);
             flat.wrap(raw.buf, n);
             if (n < 12) {
                 throw new Aedat4DataException("decompressed payload of " + n + " bytes is too short for a flatbuffer");
@@ -318,10 +324,19 @@ public final class Aedat4Reader implements RecordingReader {
             }
             position = payloadAt + size;
             return content;
+        } catch (Aedat4SizeLimitException e) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type, e), e);
         } catch (Aedat4DataException e) {
             throw new RecordingFormatException(file, at, "stream " + streamId + " (" + type + ") packet of " + size
                     + " bytes: " + e.getMessage(), e);
         }
+    }
+
+    private static String sizeLimitMessage(int streamId, String type, Aedat4SizeLimitException e) {
+        String holds = Aedat4Stream.FRAME.equals(type) ? "one frame of the stream's size"
+                : String.format("%,d events", Aedat4Stream.MAX_EVENTS_PER_PACKET);
+        return "stream " + streamId + " (" + type + ") packet refused: " + e.getMessage()
+                + " (a packet of this stream holds at most " + holds + "); damaged or a decompression bomb";
     }
 
     private boolean decodeEvents(EventBatch events) throws Aedat4DataException {

@@ -48,6 +48,25 @@ final class Aedat4Stream {
         return integer(info, "sizeY");
     }
 
+    /** Most events one EVTS packet may hold (DV writes packets of a few thousand to about 100,000). */
+    static final int MAX_EVENTS_PER_PACKET = 4 * 1024 * 1024;
+    /** Room for a flatbuffer's tables, offsets and padding around its vectors. */
+    private static final int FLATBUFFER_SLACK_BYTES = 64 * 1024;
+
+    /**
+     * The most bytes one decompressed packet of this stream can hold, what the reader accepts before it
+     * refuses the packet as damage: events {@value #MAX_EVENTS_PER_PACKET} x 16 bytes, a frame
+     * sizeX x sizeY x 4 channels x 2 bytes (at least the event bound), anything else the event bound.
+     */
+    int maxPacketBytes() {
+        long events = (long) MAX_EVENTS_PER_PACKET * Aedat4PacketEncoder.EVENT_BYTES + FLATBUFFER_SLACK_BYTES;
+        if (FRAME.equals(typeIdentifier())) {
+            long frame = (long) Math.max(0, sizeX()) * Math.max(0, sizeY()) * 8 + FLATBUFFER_SLACK_BYTES;
+            return (int) Math.min(Aedat4PayloadCodec.MAX_PAYLOAD_BYTES, Math.max(events, frame));
+        }
+        return (int) events;
+    }
+
     Aedat4Stream set(String key, String type, String value) {
         attrs.put(key, new Attr(type, value));
         return this;

@@ -199,7 +199,7 @@ class Aedat4BadInputTest {
     }
 
     /** {offset, size} of the n-th (from 0) packet of stream {@code streamId}. */
-    private static long[] findPacket(byte[] b, int streamId, int n) {
+    static long[] findPacket(byte[] b, int streamId, int n) {
         ByteBuffer bb = ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN);
         long p = 18 + bb.getInt(14);
         int seen = 0;
