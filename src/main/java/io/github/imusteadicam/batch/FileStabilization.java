@@ -4,7 +4,7 @@ import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
-import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingInfo;
@@ -36,6 +36,7 @@ public final class FileStabilization {
      * @param passThroughWithoutImu copy the events unchanged when the recording has no IMU samples
      * @param holdBack keep events newer than the newest IMU sample until the next chunk (see {@link ChunkStabilizer})
      * @param progressBytes told the reader's byte position after each chunk, or null
+     * @param readerOptions repairs the readers may make (lenient timestamps, salvage of a cut end)
      */
     public record Settings(
             String outputFormat,
@@ -43,7 +44,16 @@ public final class FileStabilization {
             long[] calibrationSegmentUs,
             boolean passThroughWithoutImu,
             boolean holdBack,
-            LongConsumer progressBytes) {}
+            LongConsumer progressBytes,
+            ReaderOptions readerOptions) {
+
+        /** Settings that read the input as it is (no repairs). */
+        public Settings(String outputFormat, Function<RecordingInfo, StabilizerConfig> configFor,
+                long[] calibrationSegmentUs, boolean passThroughWithoutImu, boolean holdBack, LongConsumer progressBytes) {
+            this(outputFormat, configFor, calibrationSegmentUs, passThroughWithoutImu, holdBack, progressBytes,
+                    ReaderOptions.DEFAULT);
+        }
+    }
 
     private FileStabilization() {}
 
@@ -56,13 +66,13 @@ public final class FileStabilization {
                 : RecordingFiles.formatForExtension(out);
         long inBytes = Files.size(in);
         StabilizerConfig config;
-        try (RecordingReader r = RecordingFiles.open(in)) {
+        try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
             RecordingInfo info = r.info();
             checkStreams(in, info, s.passThroughWithoutImu());
             config = s.configFor().apply(info);
         }
         if (s.calibrationSegmentUs() != null) {
-            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs()));
+            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions()));
         }
         Path temp = OutputFiles.createTemp(out);
         try {
@@ -83,8 +93,14 @@ public final class FileStabilization {
      */
     public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs)
             throws IOException, StabilizationRefusedException {
+        return calibrateFrom(in, config, segmentUs, ReaderOptions.DEFAULT);
+    }
+
+    /** As {@link #calibrateFrom(Path, StabilizerConfig, long[])}, reading with {@code options}. */
+    public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs, ReaderOptions options)
+            throws IOException, StabilizationRefusedException {
         GyroCalibration cal;
-        try (RecordingReader r = RecordingFiles.open(in)) {
+        try (RecordingReader r = RecordingFiles.open(in, options)) {
             cal = SegmentCalibration.measure(r, config.axisMapping(), segmentUs[0], segmentUs[1]);
         }
         String seg = String.format(Locale.ROOT, "--calibrate-from %.3f:%.3f", segmentUs[0] / 1e6, segmentUs[1] / 1e6);
@@ -124,7 +140,7 @@ public final class FileStabilization {
         long[] timing = new long[2];
         long passThrough = 0;
         long skipped;
-        try (RecordingReader r = RecordingFiles.open(in)) {
+        try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
             RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat);
             try {
                 while (true) {
@@ -151,10 +167,7 @@ public final class FileStabilization {
                 timing[1] += System.nanoTime() - t;
             }
             skipped = w.skippedPassThrough();
-            if (r instanceof Aedat2Reader a2 && a2.droppedIncompleteImuSamples() > 0) {
-                notes.add(a2.droppedIncompleteImuSamples() + " incomplete IMU sample(s) dropped by the reader ("
-                        + a2.strayImuWords() + " stray IMU words)");
-            }
+            notes.addAll(r.notes());
         }
         if (st.stats().imuUsed == 0) {
             if (!s.passThroughWithoutImu()) {

@@ -4,6 +4,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingInfo;
@@ -36,6 +37,8 @@ public final class RecordingSurvey {
     public final Map<String, Long> passThroughByKind = new TreeMap<>();
     /** Aedat-2 only: IMU samples the reader dropped as incomplete (else 0). */
     public long droppedImuSamples;
+    /** What the reader dropped or repaired ({@link RecordingReader#notes()}). */
+    public final java.util.List<String> readerNotes = new java.util.ArrayList<>();
     public final AxisStatistics[] gyroSource = {new AxisStatistics(), new AxisStatistics(), new AxisStatistics()};
     public final AxisStatistics[] gyroCamera = {new AxisStatistics(), new AxisStatistics(), new AxisStatistics()};
     public long quietStartUs;
@@ -49,10 +52,15 @@ public final class RecordingSurvey {
     private RecordingSurvey() {}
 
     public static RecordingSurvey of(Path file, LongConsumer progressBytes) throws IOException {
+        return of(file, ReaderOptions.DEFAULT, progressBytes);
+    }
+
+    /** As {@link #of(Path, LongConsumer)}, reading with {@code options} (lenient timestamps, salvage). */
+    public static RecordingSurvey of(Path file, ReaderOptions options, LongConsumer progressBytes) throws IOException {
         RecordingSurvey s = new RecordingSurvey();
         s.fileBytes = Files.size(file);
         QuietestSegment quietest = new QuietestSegment(QUIET_SEGMENT_US, QUIET_STEP_US);
-        try (RecordingReader r = RecordingFiles.open(file)) {
+        try (RecordingReader r = RecordingFiles.open(file, options)) {
             s.info = r.info();
             AxisMapping axes = s.info.gyroAxes();
             RecordingChunk c = new RecordingChunk(1 << 16, 1024);
@@ -100,6 +108,7 @@ public final class RecordingSurvey {
             if (r instanceof Aedat2Reader a2) {
                 s.droppedImuSamples = a2.droppedIncompleteImuSamples();
             }
+            s.readerNotes.addAll(r.notes());
         }
         s.quiet = quietest.verdict();
         s.quietStartUs = quietest.startUs();
@@ -110,6 +119,11 @@ public final class RecordingSurvey {
     private void span(long t) {
         firstUs = Math.min(firstUs, t);
         lastUs = Math.max(lastUs, t);
+    }
+
+    /** True when the recording holds no records at all (a header only). */
+    public boolean isEmpty() {
+        return lastUs < firstUs;
     }
 
     public double durationS() {

@@ -1,6 +1,8 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.StabilizationRefusedException;
+import io.github.imusteadicam.io.TimestampOrderException;
+import io.github.imusteadicam.io.TruncatedRecordingException;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.AccessDeniedException;
@@ -70,6 +72,14 @@ final class ErrorHandling implements CommandLine.IExecutionExceptionHandler, Com
         String m = ex.getMessage();
         if (m == null || m.isBlank()) {
             return ex.getClass().getSimpleName();
+        }
+        if (ex instanceof TimestampOrderException) {
+            return m + "; give " + ReaderRepairOptions.LENIENT + " to repair such records (each gets the previous"
+                    + " record's time; the repairs are counted in the summary)";
+        }
+        if (ex instanceof TruncatedRecordingException) {
+            return m + "; give " + ReaderRepairOptions.SALVAGE + " to use the recording up to its last complete"
+                    + " record or packet";
         }
         return m;
     }

@@ -34,6 +34,9 @@ public final class InfoCommand implements Callable<Integer> {
     boolean progress;
 
     @Mixin
+    ReaderRepairOptions repair;
+
+    @Mixin
     DebugOption debugOption;
 
     @CommandLine.Spec
@@ -48,7 +51,7 @@ public final class InfoCommand implements Callable<Integer> {
         RecordingSurvey s;
         try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},
                 !json && (progress || System.console() != null))) {
-            s = RecordingSurvey.of(input, b -> bar.update(0, b));
+            s = RecordingSurvey.of(input, repair.readerOptions(), b -> bar.update(0, b));
         }
         out.print(json ? Json.write(toMap(s)) : text(s));
         out.flush();
@@ -62,7 +65,11 @@ public final class InfoCommand implements Callable<Integer> {
         b.append(String.format(Locale.ROOT, "sensor      %s, %d x %d px%n", s.info.sensor(), s.info.widthPx(), s.info.heightPx()));
         b.append(String.format(Locale.ROOT, "streams     events%s%s%n", s.info.hasImu() ? ", IMU (gyro axes " + s.info.gyroAxes() + ")" : ", no IMU",
                 s.passThroughByKind.isEmpty() ? "" : ", other: " + String.join(", ", s.passThroughByKind.keySet())));
-        b.append(String.format(Locale.ROOT, "duration    %.3f s (%,d to %,d us)%n", s.durationS(), s.firstUs, s.lastUs));
+        if (s.isEmpty()) {
+            b.append("duration    no events, no IMU samples, no other records (the file holds a header only)").append(System.lineSeparator());
+        } else {
+            b.append(String.format(Locale.ROOT, "duration    %.3f s (%,d to %,d us)%n", s.durationS(), s.firstUs, s.lastUs));
+        }
         b.append(String.format(Locale.ROOT, "events      %,d (%,d ON, %,d OFF)%s%n", s.events, s.onEvents, s.events - s.onEvents,
                 s.durationS() > 0 ? String.format(Locale.ROOT, ", %,.0f events/s", s.events / s.durationS()) : ""));
         b.append(String.format(Locale.ROOT, "IMU         %,d samples%s%s%n", s.imuSamples,
@@ -71,6 +78,9 @@ public final class InfoCommand implements Callable<Integer> {
                 s.droppedImuSamples > 0 ? ", " + s.droppedImuSamples + " incomplete sample(s) dropped" : ""));
         for (Map.Entry<String, Long> e : s.passThroughByKind.entrySet()) {
             b.append(String.format(Locale.ROOT, "other       %,d %s record(s)%n", e.getValue(), e.getKey()));
+        }
+        for (String n : s.readerNotes) {
+            b.append("note        ").append(n).append(System.lineSeparator());
         }
         if (s.imuSamples > 0) {
             b.append(String.format(Locale.ROOT, "gyro, deg/s %12s %9s %9s %9s%n", "mean", "std", "min", "max"));
@@ -131,6 +141,7 @@ public final class InfoCommand implements Callable<Integer> {
         m.put("offEvents", s.events - s.onEvents);
         m.put("imuSamples", s.imuSamples);
         m.put("droppedIncompleteImuSamples", s.droppedImuSamples);
+        m.put("readerNotes", new java.util.ArrayList<>(s.readerNotes));
         m.put("passThroughByKind", new LinkedHashMap<>(s.passThroughByKind));
         m.put("imuMedianIntervalUs", s.medianImuDtUs());
         m.put("imuRateHz", 1e6 / s.medianImuDtUs());

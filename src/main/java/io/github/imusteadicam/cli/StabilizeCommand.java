@@ -76,6 +76,9 @@ public final class StabilizeCommand implements Callable<Integer> {
     StabilizerOptions stabilizer;
 
     @Mixin
+    ReaderRepairOptions repair;
+
+    @Mixin
     DebugOption debugOption;
 
     @CommandLine.Spec
@@ -110,7 +113,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
                 FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
-                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes));
+                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), repair.readerOptions());
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
             for (int i = 0; i < futures.size(); i++) {

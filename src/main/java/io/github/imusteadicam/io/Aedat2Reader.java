@@ -21,11 +21,22 @@ import java.util.regex.Pattern;
  * x = sizeX-1-rawx with y up). IMU: raw words / LSB scale in the DAVIS chip axes, no sign flips
  * ({@link AxisMapping#DAVIS_RAW}); temperature raw/340 + 35 C.
  *
- * <p>Timestamps are unsigned 32-bit and unwrapped to a monotonic long by this rule: when the raw value
- * of a record is smaller than the previous record's by more than 2^31 us it is a wrap (add 2^32);
- * any other decrease is an error ({@link RecordingFormatException}) unless
- * {@link ReaderOptions#lenientTimestamps()} is set, in which case the record keeps its smaller time
- * and is counted in {@link #nonMonotonicTimestamps()}. All record kinds take part in the check.
+ * <p>Timestamps are unsigned 32-bit and unwrapped to a monotonic long by these rules (all record kinds
+ * take part):
+ * <ul>
+ *   <li>a wrap (add 2^32) is a step from within 2^30 us of 2^32 to within 2^30 us of 0 that the
+ *       following records (up to {@value #WRAP_CONFIRM_RECORDS}) confirm by going on forward from there,
+ *       still near 0;</li>
+ *   <li>an isolated spike is one record whose time leaves the line of its neighbours: a step back that
+ *       the next record undoes, or a forward step of more than 2^24 us after which the next record lies
+ *       between the two;</li>
+ *   <li>any other decrease is a backward run.</li>
+ * </ul>
+ * Spikes and backward runs are errors ({@link TimestampOrderException}, with the record's offset)
+ * unless {@link ReaderOptions#lenientTimestamps()} is set; then the record gets the previous record's
+ * time (clamped) and is counted ({@link #nonMonotonicTimestamps()}, {@link #timestampSpikes()},
+ * {@link #notes()}). A record that stays behind for more than {@value #MAX_REPAIRED_RUN} records is an
+ * error even then: that is not a glitch (two recordings joined, a clock reset).
  *
  * <p>IMU samples: seven consecutive words with codes 0..6; the sample takes the timestamp of its code-0
  * word. A sample interrupted by another record, out of sequence, or cut by the end of the file is
@@ -53,7 +64,17 @@ public final class Aedat2Reader implements RecordingReader {
     static final String KIND_SPECIAL = "special";
 
     private static final long WRAP_US = 1L << 32;
-    private static final long HALF_WRAP_US = 1L << 31;
+    /** A wrap goes from within this of 2^32 to within this of 0. */
+    private static final long NEAR_WRAP_US = 1L << 30;
+    /** A forward step larger than this is checked against the next record for a spike. */
+    private static final long FORWARD_CHECK_US = 1L << 24;
+    static final int WRAP_CONFIRM_RECORDS = 4;
+    static final int MAX_REPAIRED_RUN = 4096;
+    /** What the slow path of the timestamp check tells the decode loop. */
+    private static final int ACCEPT = 0;
+    private static final int WRAP = 1;
+    private static final int CLAMP = 2;
+    private static final int STOP = 3;
     private static final int IMU_BITS = 0x80000C00;
     private static final int DVS_SPECIAL_BIT = 0x400;
     private static final int DVS128_SPECIAL_BITS = 0x80008000;
@@ -90,6 +111,11 @@ public final class Aedat2Reader implements RecordingReader {
     private long droppedIncompleteImuSamples;
     private long strayImuWords;
     private long nonMonotonicTimestamps;
+    private long timestampSpikes;
+    private long firstRepairOffset = -1;
+    private long lastRepairOffset = -1;
+    private int repairedRun;
+    private int lookaheadBytes = 8;
     private long timestampWraps;
 
     private Aedat2Reader(ChannelInput in, ReaderOptions options) throws IOException {
@@ -194,9 +220,34 @@ public final class Aedat2Reader implements RecordingReader {
         return strayImuWords;
     }
 
-    /** Backwards timestamp steps accepted in lenient mode. */
+    /** Records whose timestamp a lenient read clamped to the previous record's (spikes and backward runs). */
     public long nonMonotonicTimestamps() {
         return nonMonotonicTimestamps;
+    }
+
+    /** Of {@link #nonMonotonicTimestamps()}, the isolated spikes. */
+    public long timestampSpikes() {
+        return timestampSpikes;
+    }
+
+    /** Byte offset of the first record whose timestamp was repaired, or -1. */
+    public long firstTimestampRepairOffset() {
+        return firstRepairOffset;
+    }
+
+    @Override
+    public List<String> notes() {
+        List<String> notes = new java.util.ArrayList<>();
+        if (droppedIncompleteImuSamples > 0) {
+            notes.add(droppedIncompleteImuSamples + " incomplete IMU sample(s) dropped by the reader (" + strayImuWords
+                    + " stray IMU words)");
+        }
+        if (nonMonotonicTimestamps > 0) {
+            notes.add(String.format(java.util.Locale.ROOT, "%,d timestamp(s) repaired (clamped to the previous record's):"
+                    + " %,d isolated spike(s), %,d in backward runs; the first at byte %,d", nonMonotonicTimestamps,
+                    timestampSpikes, nonMonotonicTimestamps - timestampSpikes, firstRepairOffset));
+        }
+        return notes;
     }
 
     /** 32-bit timestamp wraps unwrapped so far. */
@@ -222,7 +273,10 @@ public final class Aedat2Reader implements RecordingReader {
         chunk.imu.ensureCapacity(chunkRecords / 7 + 1);
         int records = 0;
         while (records < chunkRecords && pending == null) {
-            if (!in.ensure(8)) {
+            int need = lookaheadBytes;
+            lookaheadBytes = 8;
+            // a timestamp check may ask for the records after the current one (it gets what the file has)
+            if (!in.ensure(need) && !in.ensure(8)) {
                 atEnd();
                 break;
             }
@@ -270,16 +324,15 @@ public final class Aedat2Reader implements RecordingReader {
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
             final int a = (int) ByteViews.INT_BE.get(raw, p);
-            final long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
-            if (u < last) {
-                if (last - u > HALF_WRAP_US) {
-                    offset += WRAP_US;
-                    timestampWraps++;
-                } else if (lenient) {
-                    nonMonotonicTimestamps++;
-                } else {
-                    pending = backwards(p, last, u);
+            long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
+            if (u < last || (u - last > FORWARD_CHECK_US && last >= 0)) {
+                int act = irregularTimestamp(p, last, u);
+                if (act == STOP) {
                     break;
+                } else if (act == WRAP) {
+                    offset += WRAP_US;
+                } else if (act == CLAMP) {
+                    u = last;
                 }
             }
             last = u;
@@ -333,16 +386,15 @@ public final class Aedat2Reader implements RecordingReader {
         long offset = wrapOffsetUs;
         for (; p < end; p += 8) {
             final int a = (int) ByteViews.INT_BE.get(raw, p);
-            final long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
-            if (u < last) {
-                if (last - u > HALF_WRAP_US) {
-                    offset += WRAP_US;
-                    timestampWraps++;
-                } else if (lenient) {
-                    nonMonotonicTimestamps++;
-                } else {
-                    pending = backwards(p, last, u);
+            long u = (int) ByteViews.INT_BE.get(raw, p + 4) & 0xFFFFFFFFL;
+            if (u < last || (u - last > FORWARD_CHECK_US && last >= 0)) {
+                int act = irregularTimestamp(p, last, u);
+                if (act == STOP) {
                     break;
+                } else if (act == WRAP) {
+                    offset += WRAP_US;
+                } else if (act == CLAMP) {
+                    u = last;
                 }
             }
             last = u;
@@ -368,10 +420,87 @@ public final class Aedat2Reader implements RecordingReader {
         return (p - start) >>> 3;
     }
 
-    private RecordingFormatException backwards(int p, long lastU, long u) {
-        return new RecordingFormatException(in.file, in.offsetOf(p), "timestamp goes backwards from " + lastU + " to " + u
-                + " us (raw 32-bit); a drop of " + (lastU - u) + " us is not a wrap (wraps drop by more than 2^31 us);"
-                + " open with ReaderOptions.lenientTimestamps to accept it");
+    /**
+     * The slow path of the timestamp rules (class comment) for the record at buffer index {@code p}, raw
+     * time {@code u} after {@code last}: a confirmed wrap, a forward gap, or a spike or backward run to
+     * repair (lenient) or to fail on; STOP when it set {@link #pending} or needs the following records read.
+     */
+    private int irregularTimestamp(int p, long last, long u) {
+        ByteBuffer b = in.buf;
+        int after = Math.max(0, (b.limit() - p - 8) >>> 3);
+        if (u < last && last >= WRAP_US - NEAR_WRAP_US && u < NEAR_WRAP_US) {
+            if (after < WRAP_CONFIRM_RECORDS && !in.atEof()) {
+                return needRecordsAfter(WRAP_CONFIRM_RECORDS);
+            }
+            long prev = u;
+            int k = 0;
+            for (; k < Math.min(after, WRAP_CONFIRM_RECORDS); k++) {
+                long v = rawTimestamp(p + 8 * (k + 1));
+                if (v < prev || v >= NEAR_WRAP_US) {
+                    break;
+                }
+                prev = v;
+            }
+            if (k == Math.min(after, WRAP_CONFIRM_RECORDS)) {
+                timestampWraps++;
+                return WRAP;
+            }
+            return repairOrFail(p, last, u, true, String.format(java.util.Locale.ROOT,
+                    "timestamp goes backwards from %d to %d us (raw 32-bit) for one record, and the record %d after it"
+                    + " is back at %d us: not a 32-bit wrap (a wrap goes from near 2^32 to near 0 and the records"
+                    + " after it go on from there)", last, u, k + 1, rawTimestamp(p + 8 * (k + 1))));
+        }
+        if (after < 1 && !in.atEof()) {
+            return needRecordsAfter(1);
+        }
+        long next = after >= 1 ? rawTimestamp(p + 8) : -1;
+        if (u < last) {
+            boolean isolated = next >= last;
+            return repairOrFail(p, last, u, isolated, isolated
+                    ? String.format(java.util.Locale.ROOT, "timestamp goes backwards from %d to %d us (raw 32-bit) for one"
+                            + " record, the next is at %d us: an isolated spike, not a 32-bit wrap", last, u, next)
+                    : String.format(java.util.Locale.ROOT, "timestamp goes backwards from %d to %d us (raw 32-bit), and"
+                            + " the next record does not return: not a 32-bit wrap (a wrap goes from near 2^32 to near 0)",
+                            last, u));
+        }
+        if (next >= last && next < u) {
+            return repairOrFail(p, last, u, true, String.format(java.util.Locale.ROOT, "timestamp jumps from %d to %d us"
+                    + " (raw 32-bit) for one record and the next is back at %d us: an isolated spike", last, u, next));
+        }
+        return ACCEPT;
+    }
+
+    private int needRecordsAfter(int records) {
+        lookaheadBytes = 8 * (records + 1);
+        return STOP;
+    }
+
+    private long rawTimestamp(int p) {
+        return in.buf.getInt(p + 4) & 0xFFFFFFFFL;
+    }
+
+    private int repairOrFail(int p, long last, long u, boolean spike, String what) {
+        long at = in.offsetOf(p);
+        if (!lenient) {
+            pending = new TimestampOrderException(in.file, at, what);
+            return STOP;
+        }
+        repairedRun = at == lastRepairOffset + 8 ? repairedRun + 1 : 1;
+        lastRepairOffset = at;
+        if (repairedRun > MAX_REPAIRED_RUN) {
+            pending = new RecordingFormatException(in.file, at, "timestamps stay behind " + last + " us (raw 32-bit) for more"
+                    + " than " + MAX_REPAIRED_RUN + " records: not a glitch a lenient read repairs (two recordings"
+                    + " joined, or a clock reset?)");
+            return STOP;
+        }
+        if (firstRepairOffset < 0) {
+            firstRepairOffset = at;
+        }
+        nonMonotonicTimestamps++;
+        if (spike) {
+            timestampSpikes++;
+        }
+        return CLAMP;
     }
 
     private void interrupt(RecordingChunk chunk) {

@@ -30,7 +30,8 @@ import java.util.regex.Pattern;
  *
  * <p>Timestamps: timestamp64 = (eventTSOverflow << 31) | timestamp (libcaer TS_OVERFLOW_SHIFT), so there
  * is no wrap to guess. Packets of different types cover overlapping time ranges, so monotonicity is
- * checked per decoded event type: a decrease is an error unless {@link ReaderOptions#lenientTimestamps()}.
+ * checked per decoded event type: a decrease is an error unless {@link ReaderOptions#lenientTimestamps()},
+ * which gives the record the previous time of its stream (clamps) and counts it.
  *
  * <p>Chunks are time slices: for the same reason a chunk only gets the data up to the smallest of the
  * streams' latest timestamps (polarity and, for a camera with an IMU, IMU6); the rest waits for the next
@@ -153,7 +154,7 @@ public final class Aedat3Reader implements RecordingReader {
         return invalidEvents;
     }
 
-    /** Backwards timestamp steps accepted in lenient mode. */
+    /** Backwards timestamp steps clamped in lenient mode. */
     public long nonMonotonicTimestamps() {
         return nonMonotonicTimestamps;
     }
@@ -419,10 +420,11 @@ public final class Aedat3Reader implements RecordingReader {
                 continue;
             }
             final int ts = b.getInt(p + 4);
-            final long t = base | ts;
+            long t = base | ts;
             if (ts < 0 || t < last) {
                 if (ts >= 0 && lenient) {
                     nonMonotonicTimestamps++;
+                    t = last;
                 } else {
                     pending = badTime(p, ts, t, last);
                     consumed = (p - b.position()) / POLARITY_SIZE;
@@ -459,10 +461,11 @@ public final class Aedat3Reader implements RecordingReader {
                 continue;
             }
             final int ts = b.getInt(p + 4);
-            final long t = base | ts;
+            long t = base | ts;
             if (ts < 0 || t < lastImuUs) {
                 if (ts >= 0 && lenient) {
                     nonMonotonicTimestamps++;
+                    t = lastImuUs;
                 } else {
                     pending = badTime(p, ts, t, lastImuUs);
                     consumed = (p - b.position()) / IMU6_SIZE;
@@ -487,11 +490,17 @@ public final class Aedat3Reader implements RecordingReader {
     }
 
     private RecordingFormatException badTime(int p, int ts, long t, long last) {
-        String what = ts < 0
-                ? "negative event timestamp " + ts
-                : "timestamp goes backwards from " + last + " to " + t + " us within the " + typeName(type)
-                        + " stream; open with ReaderOptions.lenientTimestamps to accept it";
-        return new RecordingFormatException(in.file, in.offsetOf(p), what);
+        if (ts < 0) {
+            return new RecordingFormatException(in.file, in.offsetOf(p), "negative event timestamp " + ts);
+        }
+        return new TimestampOrderException(in.file, in.offsetOf(p), "timestamp goes backwards from " + last + " to " + t
+                + " us within the " + typeName(type) + " stream");
+    }
+
+    @Override
+    public java.util.List<String> notes() {
+        return nonMonotonicTimestamps == 0 ? java.util.List.of() : java.util.List.of(String.format(java.util.Locale.ROOT,
+                "%,d timestamp(s) repaired (clamped to the previous one of their stream)", nonMonotonicTimestamps));
     }
 
     /** One piece of a non-decoded packet as a self-contained packet (header with the piece's count). */

@@ -51,6 +51,13 @@ public final class Aedat4Reader implements RecordingReader {
         boolean skipFrames;
         int targetEventsPerChunk = 65_536;
         int maxPacketsPerChunk = 64;
+        boolean salvage;
+
+        /** A file cut inside its last packet ends at the packet before (see {@link ReaderOptions#salvage()}). */
+        public Options salvage(boolean salvage) {
+            this.salvage = salvage;
+            return this;
+        }
 
         /** Frame packets are skipped without being decompressed (saves time and memory). */
         public Options skipFrames(boolean skip) {

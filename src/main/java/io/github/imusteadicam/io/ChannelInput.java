@@ -80,6 +80,11 @@ final class ChannelInput implements Closeable {
         return buf.remaining() >= n;
     }
 
+    /** True once a read met the end of the file: the buffered bytes are all that is left. */
+    boolean atEof() {
+        return eof;
+    }
+
     /** Next byte without consuming it, or -1 at the end of the file. */
     int peek() throws IOException {
         return ensure(1) ? buf.get(buf.position()) & 0xFF : -1;

@@ -1,19 +1,31 @@
 package io.github.imusteadicam.io;
 
 /**
- * How the AEDAT-2/3 readers cut and check the stream.
+ * How the readers cut and check the stream.
  *
  * @param chunkRecords at most this many file records (events, IMU words, pass-through records) per
- *     {@link RecordingReader#read} call; bounds the memory of a chunk
- * @param lenientTimestamps when true, a backwards timestamp step that is not a 32-bit wrap is accepted
- *     (kept as it is and counted) instead of throwing {@link RecordingFormatException}
+ *     {@link RecordingReader#read} call (AEDAT-2/3); bounds the memory of a chunk
+ * @param lenientTimestamps when true, an isolated timestamp spike or a short backward run is repaired
+ *     (the record gets the previous time, and is counted) instead of throwing {@link TimestampOrderException}
+ * @param salvage when true, a recording cut short (its last record or packet incomplete) ends at its last
+ *     complete one, and {@link RecordingReader#notes()} says how many bytes were lost, instead of
+ *     throwing {@link TruncatedRecordingException}
  */
-public record ReaderOptions(int chunkRecords, boolean lenientTimestamps) {
-    public static final ReaderOptions DEFAULT = new ReaderOptions(1 << 16, false);
+public record ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean salvage) {
+    public static final ReaderOptions DEFAULT = new ReaderOptions(1 << 16, false, false);
 
     public ReaderOptions {
         if (chunkRecords < 7) {
             throw new IllegalArgumentException("chunkRecords must be >= 7, got " + chunkRecords);
         }
+    }
+
+    public ReaderOptions(int chunkRecords, boolean lenientTimestamps) {
+        this(chunkRecords, lenientTimestamps, false);
+    }
+
+    /** The default chunking with these repairs. */
+    public static ReaderOptions of(boolean lenientTimestamps, boolean salvage) {
+        return new ReaderOptions(DEFAULT.chunkRecords(), lenientTimestamps, salvage);
     }
 }

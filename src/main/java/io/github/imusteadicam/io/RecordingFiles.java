@@ -39,7 +39,7 @@ public final class RecordingFiles {
         return open(file, ReaderOptions.DEFAULT);
     }
 
-    /** {@code options} apply to AEDAT-2/3; the AEDAT-4 reader uses its own defaults. */
+    /** {@code options}: chunking applies to AEDAT-2/3; the AEDAT-4 reader keeps its own chunking and takes the salvage flag. */
     public static RecordingReader open(Path file, ReaderOptions options) throws IOException {
         switch (detectFormat(file)) {
             case AEDAT2:
@@ -47,7 +47,7 @@ public final class RecordingFiles {
             case AEDAT3:
                 return Aedat3Reader.open(file, options);
             default:
-                return Aedat4Reader.open(file);
+                return Aedat4Reader.open(file, new Aedat4Reader.Options().salvage(options.salvage()));
         }
     }
 

@@ -22,4 +22,12 @@ public interface RecordingReader extends Closeable {
 
     /** Byte offset in the file of the next unread byte (for progress bars and error messages). */
     long position();
+
+    /**
+     * Sentences about what the reader dropped or repaired so far (incomplete IMU samples, clamped
+     * timestamps, a salvaged end), for the user; empty when it took the file as it is.
+     */
+    default java.util.List<String> notes() {
+        return java.util.List.of();
+    }
 }

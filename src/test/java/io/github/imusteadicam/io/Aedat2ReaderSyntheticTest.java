@@ -119,17 +119,22 @@ class Aedat2ReaderSyntheticTest {
 
         try (Aedat2Reader r = Aedat2Reader.open(f, new ReaderOptions(1 << 16, true))) {
             RecordingContents all = RecordingContents.readAll(r);
-            assertArrayEquals(new long[] {100, 200, 150, 300}, all.eventTs);
+            assertArrayEquals(new long[] {100, 200, 200, 300}, all.eventTs, "the isolated low record clamped");
             assertEquals(1, r.nonMonotonicTimestamps());
+            assertEquals(1, r.timestampSpikes());
+            assertEquals(HEADER_BYTES + 16L, r.firstTimestampRepairOffset());
         }
     }
 
     @Test
     void thirtyTwoBitWrapIsUnwrappedMonotonically() throws Exception {
+        // a wrap is confirmed by the records after it (an IMU sample's 7 words), near 0
         int[] recs = concat(
                 new int[] {dvs(1, 1, true), 0xFFFFFF00, dvs(2, 2, false), 0xFFFFFFF0},
                 imuSample(0xFFFFFFFA, 1, 2, 3, 4, 5, 6, 7),
-                new int[] {dvs(3, 3, true), 0x00000010, dvs(4, 4, true), 0x7FFFFFFF, dvs(5, 5, true), 0x80000001,
+                new int[] {dvs(3, 3, true), 0x00000010},
+                imuSample(0x00000020, 1, 2, 3, 4, 5, 6, 7),
+                new int[] {dvs(4, 4, true), 0x7FFFFFFF, dvs(5, 5, true), 0x80000001,
                     dvs(6, 6, true), 0xFFFFFFFF, dvs(7, 7, true), 0x00000005},
                 imuSample(0x00000006, 1, 2, 3, 4, 5, 6, 7));
         Path f = aedat2(dir, "wrap.aedat", DAVIS240_HEADER, recs, null);
@@ -138,7 +143,7 @@ class Aedat2ReaderSyntheticTest {
             long w = 1L << 32;
             assertArrayEquals(new long[] {0xFFFFFF00L, 0xFFFFFFF0L, w + 0x10, w + 0x7FFFFFFFL, w + 0x80000001L,
                 w + 0xFFFFFFFFL, 2 * w + 5}, all.eventTs);
-            assertArrayEquals(new long[] {0xFFFFFFFAL, 2 * w + 6}, all.imuTs);
+            assertArrayEquals(new long[] {0xFFFFFFFAL, w + 0x20, 2 * w + 6}, all.imuTs);
             assertEquals(2, r.timestampWraps());
             for (int i = 1; i < all.events; i++) {
                 assertTrue(all.eventTs[i] > all.eventTs[i - 1]);

@@ -167,7 +167,7 @@ class Aedat3ReaderTest {
         }
         assertArrayEquals(new long[] {10, 20}, got.eventTs);
         try (Aedat3Reader r = Aedat3Reader.open(f, new ReaderOptions(100, true))) {
-            assertArrayEquals(new long[] {10, 20, 15}, RecordingContents.readAll(r).eventTs);
+            assertArrayEquals(new long[] {10, 20, 20}, RecordingContents.readAll(r).eventTs, "clamped to the previous time");
             assertEquals(1, r.nonMonotonicTimestamps());
         }
     }

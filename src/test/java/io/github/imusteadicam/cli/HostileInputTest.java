@@ -1,0 +1,68 @@
+package io.github.imusteadicam.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.RandomAccessFile;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Damaged recordings on the command line: errors name the option that repairs them, and the repair is reported. */
+class HostileInputTest {
+    @TempDir
+    Path tmp;
+
+    /** translBoxes with record 98304's timestamp (bytes 961704-961707) set to 0xFFFFFFFF, in the temp dir. */
+    private Path spikedTranslBoxes() throws Exception {
+        Path f = tmp.resolve("spike.aedat");
+        Files.copy(CliRun.translBoxes(), f);
+        try (RandomAccessFile raf = new RandomAccessFile(f.toFile(), "rw")) {
+            raf.seek(961_704);
+            raf.writeInt(0xFFFFFFFF);
+        }
+        return f;
+    }
+
+    @Test
+    void timestampSpikeIsAnErrorThatNamesLenient() throws Exception {
+        Path in = spikedTranslBoxes();
+        CliRun info = CliRun.of("info", in.toString());
+        assertEquals(ExitCodes.FAILURE, info.exitCode(), info.toString());
+        assertTrue(info.err().contains(in + " at byte 961700") && info.err().contains("--lenient"), info.toString());
+        assertFalse(info.err().contains("ReaderOptions"), info.toString());
+
+        Path out = tmp.resolve("o.aedat");
+        CliRun st = CliRun.of("stabilize", in.toString(), "-o", out.toString());
+        assertEquals(ExitCodes.FAILURE, st.exitCode(), st.toString());
+        assertTrue(st.err().contains("at byte 961700") && st.err().contains("--lenient"), st.toString());
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void lenientRepairsTheSpikeAndSaysSo() throws Exception {
+        Path in = spikedTranslBoxes();
+        CliRun info = CliRun.of("info", "--lenient", in.toString());
+        assertEquals(ExitCodes.OK, info.exitCode(), info.toString());
+        assertTrue(info.out().contains("duration    2.0"), "2.07 s, not 4297 s: " + info.out());
+        assertTrue(info.out().contains("1 timestamp(s) repaired") && info.out().contains("1 isolated spike(s)"), info.out());
+
+        Path out = tmp.resolve("o.aedat");
+        CliRun st = CliRun.of("stabilize", "--lenient", in.toString(), "-o", out.toString());
+        assertEquals(ExitCodes.OK, st.exitCode(), st.toString());
+        assertTrue(st.out().contains("note    1 timestamp(s) repaired"), st.out());
+        assertTrue(Files.exists(out));
+    }
+
+    @Test
+    void headerOnlyFileSaysNoEvents() throws Exception {
+        Path in = tmp.resolve("header.aedat");
+        Files.writeString(in, Aedat2Files.DAVIS240_HEADER);
+        CliRun info = CliRun.of("info", in.toString());
+        assertEquals(ExitCodes.OK, info.exitCode(), info.toString());
+        assertTrue(info.out().contains("no events"), info.out());
+        assertFalse(info.out().contains("9,223,372,036,854,775,807"), info.out());
+    }
+}
