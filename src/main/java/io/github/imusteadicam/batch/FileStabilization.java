@@ -2,6 +2,8 @@ package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.StabilizerStats;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.ReaderOptions;
@@ -168,6 +170,16 @@ public final class FileStabilization {
             }
             skipped = w.skippedPassThrough();
             notes.addAll(r.notes());
+        }
+        StabilizerStats counts = st.stats();
+        if (ImuSampleCheck.mostlyUnusable(counts.imuUnusable, counts.imuUsed)) {
+            throw new StabilizationRefusedException(String.format(Locale.ROOT, "%s: %,d of %,d IMU samples are unusable"
+                    + " (a gyro rate not finite or beyond %.0f deg/s; the first at t=%d us): the gyro stream cannot be"
+                    + " trusted, so nothing was written", in, counts.imuUnusable, counts.imuUnusable + counts.imuUsed
+                    + counts.imuRepeated, ImuSampleCheck.MAX_RATE_DEG_PER_S, st.imuCheck().firstUnusableUs()));
+        }
+        if (counts.imuUnusable > 0) {
+            notes.add(st.imuCheck().describe());
         }
         if (st.stats().imuUsed == 0) {
             if (!s.passThroughWithoutImu()) {

@@ -3,6 +3,7 @@ package io.github.imusteadicam.batch;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.io.Aedat2Reader;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
@@ -37,6 +38,8 @@ public final class RecordingSurvey {
     public final Map<String, Long> passThroughByKind = new TreeMap<>();
     /** Aedat-2 only: IMU samples the reader dropped as incomplete (else 0). */
     public long droppedImuSamples;
+    /** IMU samples the sanity policy rejects (non-finite or implausible gyro rates), and the first one's time. */
+    public final ImuSampleCheck imuCheck = new ImuSampleCheck();
     /** What the reader dropped or repaired ({@link RecordingReader#notes()}). */
     public final java.util.List<String> readerNotes = new java.util.ArrayList<>();
     public final AxisStatistics[] gyroSource = {new AxisStatistics(), new AxisStatistics(), new AxisStatistics()};
@@ -78,6 +81,10 @@ public final class RecordingSurvey {
                 for (int i = 0; i < m.size; i++) {
                     long t = m.timestampUs[i];
                     s.span(t);
+                    // the stabilizer's sanity policy: unusable samples are counted, not averaged
+                    if (!s.imuCheck.accept(t, m.gyroXDegPerS[i], m.gyroYDegPerS[i], m.gyroZDegPerS[i])) {
+                        continue;
+                    }
                     if (s.lastImuUs != Long.MIN_VALUE) {
                         long dt = t - s.lastImuUs;
                         if (dt >= 0 && dt < DT_BINS) {

@@ -4,6 +4,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.GyroCalibrator;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingReader;
 import java.io.IOException;
@@ -38,7 +39,8 @@ public final class SegmentCalibration {
                     past = true;
                     break;
                 }
-                if (t >= startUs) {
+                // the sanity policy: an unusable sample never reaches the calibrator
+                if (t >= startUs && ImuSampleCheck.usable(imu.gyroXDegPerS[i], imu.gyroYDegPerS[i], imu.gyroZDegPerS[i])) {
                     if (3 * n + 3 > rates.length) {
                         rates = Arrays.copyOf(rates, rates.length * 2);
                     }

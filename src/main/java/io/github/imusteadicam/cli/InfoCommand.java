@@ -76,6 +76,10 @@ public final class InfoCommand implements Callable<Integer> {
                 s.imuSamples > 1 ? String.format(Locale.ROOT, ", median interval %.0f us (%.0f Hz)", s.medianImuDtUs(),
                         1e6 / s.medianImuDtUs()) : "",
                 s.droppedImuSamples > 0 ? ", " + s.droppedImuSamples + " incomplete sample(s) dropped" : ""));
+        if (s.imuCheck.unusable() > 0) {
+            b.append("IMU         ").append(s.imuCheck.describe()).append(" (left out of the statistics below; stabilize skips them)")
+                    .append(System.lineSeparator());
+        }
         for (Map.Entry<String, Long> e : s.passThroughByKind.entrySet()) {
             b.append(String.format(Locale.ROOT, "other       %,d %s record(s)%n", e.getValue(), e.getKey()));
         }
@@ -142,6 +146,8 @@ public final class InfoCommand implements Callable<Integer> {
         m.put("imuSamples", s.imuSamples);
         m.put("droppedIncompleteImuSamples", s.droppedImuSamples);
         m.put("readerNotes", new java.util.ArrayList<>(s.readerNotes));
+        m.put("unusableImuSamples", s.imuCheck.unusable());
+        m.put("firstUnusableImuTimestampUs", s.imuCheck.unusable() > 0 ? s.imuCheck.firstUnusableUs() : null);
         m.put("passThroughByKind", new LinkedHashMap<>(s.passThroughByKind));
         m.put("imuMedianIntervalUs", s.medianImuDtUs());
         m.put("imuRateHz", 1e6 / s.medianImuDtUs());

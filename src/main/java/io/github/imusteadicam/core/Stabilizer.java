@@ -5,6 +5,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.GyroCalibrator;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.core.kinematics.HighPassRelaxation;
 import io.github.imusteadicam.core.kinematics.RelaxedOrientation;
 import io.github.imusteadicam.core.kinematics.SaccadeReset;
@@ -41,6 +42,7 @@ public final class Stabilizer {
     private final float[] projectiveU = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final float[] projectiveV = new float[EventWarper.PROJECTIVE_SCRATCH];
     private final StabilizerStats stats = new StabilizerStats();
+    private final ImuSampleCheck imuCheck = new ImuSampleCheck();
 
     /**
      * {@link #selectPiece}'s own segment and piece (the batch walk has its own, so that neither
@@ -111,11 +113,17 @@ public final class Stabilizer {
     /**
      * Adds one gyro sample in the SOURCE's axes (deg/s); the configured axis mapping and bias turn it
      * into a camera-frame rate. A sample whose timestamp is not newer than the last one used is
-     * ignored and counted (jAER re-delivers IMU packets).
+     * ignored and counted (jAER re-delivers IMU packets). A sample the sanity policy
+     * ({@link ImuSampleCheck}: a rate not finite or far beyond any full scale) rejects is skipped before
+     * the integration and the calibration see it, and counted.
      *
      * @return true when the sample was used
      */
     public boolean addImuSample(long timestampUs, double gyroXDegPerS, double gyroYDegPerS, double gyroZDegPerS) {
+        if (!imuCheck.accept(timestampUs, gyroXDegPerS, gyroYDegPerS, gyroZDegPerS)) {
+            stats.imuUnusable++;
+            return false;
+        }
         if (haveImu && timestampUs <= lastImuUs) {
             stats.imuRepeated++;
             return false;
@@ -185,6 +193,11 @@ public final class Stabilizer {
                 orientation.reset();
             }
         }
+    }
+
+    /** The IMU samples skipped by the sanity policy: count and time of the first. */
+    public ImuSampleCheck imuCheck() {
+        return imuCheck;
     }
 
     // ---- calibration ----------------------------------------------------------------------------

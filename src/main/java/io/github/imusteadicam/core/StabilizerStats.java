@@ -16,13 +16,15 @@ public final class StabilizerStats {
     public long imuUsed;
     /** IMU samples ignored because their timestamp was not newer than the last one used. */
     public long imuRepeated;
+    /** IMU samples skipped by the sanity policy ({@link io.github.imusteadicam.core.imu.ImuSampleCheck}). */
+    public long imuUnusable;
     /** IMU intervals longer than the gap limit, not integrated. */
     public long imuGaps;
     public long resets;
 
     public void clear() {
         eventsIn = eventsOut = offArray = interpolated = extrapolated = held = beforeImu = 0;
-        imuUsed = imuRepeated = imuGaps = resets = 0;
+        imuUsed = imuRepeated = imuUnusable = imuGaps = resets = 0;
     }
 
     public void add(StabilizerStats o) {
@@ -35,6 +37,7 @@ public final class StabilizerStats {
         beforeImu += o.beforeImu;
         imuUsed += o.imuUsed;
         imuRepeated += o.imuRepeated;
+        imuUnusable += o.imuUnusable;
         imuGaps += o.imuGaps;
         resets += o.resets;
     }
@@ -43,8 +46,8 @@ public final class StabilizerStats {
     public String toString() {
         return String.format(Locale.ROOT,
                 "events in %d, out %d, off-array %d; interpolated %d, extrapolated %d, held %d, before IMU %d; "
-                        + "IMU used %d, repeated %d, gaps %d; resets %d",
+                        + "IMU used %d, repeated %d, unusable %d, gaps %d; resets %d",
                 eventsIn, eventsOut, offArray, interpolated, extrapolated, held, beforeImu,
-                imuUsed, imuRepeated, imuGaps, resets);
+                imuUsed, imuRepeated, imuUnusable, imuGaps, resets);
     }
 }

@@ -539,8 +539,9 @@ final class PacketStabilizer {
 
     String summary() {
         return String.format(Locale.ROOT,
-                "events in %,d out %,d, off-array %,d flagged %,d dropped, passed through %,d, held %,d; IMU samples %,d; "
-                        + "timestamp jumps %d",
-                eventsIn, eventsOut, offArrayFlagged, offArrayDropped, passedThrough, held.size(), imuSamplesIn, jumpResets);
+                "events in %,d out %,d, off-array %,d flagged %,d dropped, passed through %,d, held %,d; IMU samples %,d"
+                        + " (%,d unusable, skipped); timestamp jumps %d",
+                eventsIn, eventsOut, offArrayFlagged, offArrayDropped, passedThrough, held.size(), imuSamplesIn,
+                stabilizer.imuCheck().unusable(), jumpResets);
     }
 }
