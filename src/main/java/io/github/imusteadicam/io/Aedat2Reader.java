@@ -90,6 +90,8 @@ public final class Aedat2Reader implements RecordingReader {
     private final String imuScaleSource;
     private final int chunkRecords;
     private final boolean lenient;
+    private final boolean salvage;
+    private String salvageNote;
     private final boolean dvs128;
     private final int xMax;
     private final int yMax;
@@ -122,6 +124,7 @@ public final class Aedat2Reader implements RecordingReader {
         this.in = in;
         this.chunkRecords = options.chunkRecords();
         this.lenient = options.lenientTimestamps();
+        this.salvage = options.salvage();
         Path file = in.file;
         if (in.size() == 0) {
             throw new RecordingFormatException(file, 0, "empty file (expected an '" + MAGIC + "' header)");
@@ -242,6 +245,9 @@ public final class Aedat2Reader implements RecordingReader {
             notes.add(droppedIncompleteImuSamples + " incomplete IMU sample(s) dropped by the reader (" + strayImuWords
                     + " stray IMU words)");
         }
+        if (salvageNote != null) {
+            notes.add(salvageNote);
+        }
         if (nonMonotonicTimestamps > 0) {
             notes.add(String.format(java.util.Locale.ROOT, "%,d timestamp(s) repaired (clamped to the previous record's):"
                     + " %,d isolated spike(s), %,d in backward runs; the first at byte %,d", nonMonotonicTimestamps,
@@ -299,8 +305,13 @@ public final class Aedat2Reader implements RecordingReader {
         }
         int rest = in.buf.remaining();
         if (rest > 0) {
-            pending = new RecordingFormatException(in.file, in.offset(), "truncated record: the file ends " + rest
-                    + " bytes into an 8-byte record");
+            TruncatedRecordingException e = new TruncatedRecordingException(in.file, in.offset(), "truncated record: the"
+                    + " file ends " + rest + " bytes into an 8-byte record", rest);
+            if (salvage) {
+                salvageNote = e.salvageNote();
+            } else {
+                pending = e;
+            }
         }
     }
 

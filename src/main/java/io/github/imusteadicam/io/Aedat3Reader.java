@@ -63,6 +63,8 @@ public final class Aedat3Reader implements RecordingReader {
     private final RecordingInfo info;
     private final int chunkRecords;
     private final boolean lenient;
+    private final boolean salvage;
+    private String salvageNote;
 
     // current packet
     private int type;
@@ -89,6 +91,7 @@ public final class Aedat3Reader implements RecordingReader {
         this.in = in;
         this.chunkRecords = options.chunkRecords();
         this.lenient = options.lenientTimestamps();
+        this.salvage = options.salvage();
         Path file = in.file;
         if (in.size() == 0) {
             throw new RecordingFormatException(file, 0, "empty file (expected an '" + MAGIC + "' header)");
@@ -308,8 +311,8 @@ public final class Aedat3Reader implements RecordingReader {
             done = true;
             int rest = in.buf.remaining();
             if (rest > 0) {
-                pending = new RecordingFormatException(in.file, in.offset(), "truncated packet header: the file ends "
-                        + rest + " bytes into a " + PACKET_HEADER_BYTES + "-byte packet header");
+                cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet header: the file ends "
+                        + rest + " bytes into a " + PACKET_HEADER_BYTES + "-byte packet header", rest));
             }
             return;
         }
@@ -363,9 +366,19 @@ public final class Aedat3Reader implements RecordingReader {
     private void truncated() {
         done = true;
         int complete = number - remaining;
-        pending = new RecordingFormatException(in.file, in.offset(), "truncated packet: the " + typeName(type)
+        cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet: the " + typeName(type)
                 + " packet at byte " + packetOffset + " declares " + number + " events of " + size
-                + " bytes, the file ends after " + complete + " complete ones and " + in.buf.remaining() + " bytes");
+                + " bytes, the file ends after " + complete + " complete ones and " + in.buf.remaining() + " bytes",
+                in.buf.remaining()));
+    }
+
+    /** A salvaging read ends at the last complete event and keeps the note; otherwise the error is pending. */
+    private void cutShort(TruncatedRecordingException e) {
+        if (salvage) {
+            salvageNote = e.salvageNote();
+        } else {
+            pending = e;
+        }
     }
 
     private static int expectedSize(int t) {
@@ -499,8 +512,15 @@ public final class Aedat3Reader implements RecordingReader {
 
     @Override
     public java.util.List<String> notes() {
-        return nonMonotonicTimestamps == 0 ? java.util.List.of() : java.util.List.of(String.format(java.util.Locale.ROOT,
-                "%,d timestamp(s) repaired (clamped to the previous one of their stream)", nonMonotonicTimestamps));
+        java.util.List<String> notes = new java.util.ArrayList<>();
+        if (salvageNote != null) {
+            notes.add(salvageNote);
+        }
+        if (nonMonotonicTimestamps > 0) {
+            notes.add(String.format(java.util.Locale.ROOT, "%,d timestamp(s) repaired (clamped to the previous one of"
+                    + " their stream)", nonMonotonicTimestamps));
+        }
+        return notes;
     }
 
     /** One piece of a non-decoded packet as a self-contained packet (header with the piece's count). */

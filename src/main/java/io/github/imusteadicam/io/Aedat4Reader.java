@@ -103,6 +103,7 @@ public final class Aedat4Reader implements RecordingReader {
     private long lastEventUs = Long.MIN_VALUE;
     private long lastImuUs = Long.MIN_VALUE;
     private RecordingFormatException failure;
+    private String salvageNote;
 
     private Aedat4Reader(Path file, FileChannel channel, Options options) throws IOException {
         this.file = file;
@@ -223,6 +224,11 @@ public final class Aedat4Reader implements RecordingReader {
     }
 
     @Override
+    public List<String> notes() {
+        return salvageNote == null ? List.of() : List.of(salvageNote);
+    }
+
+    @Override
     public boolean read(RecordingChunk chunk) throws IOException {
         chunk.clear();
         if (failure != null) {
@@ -245,6 +251,12 @@ public final class Aedat4Reader implements RecordingReader {
                 while (chunk.passThrough.size() > pass) {
                     chunk.passThrough.remove(chunk.passThrough.size() - 1);
                 }
+                if (options.salvage && e instanceof TruncatedRecordingException t) {
+                    // a salvaging read ends at the last complete packet
+                    salvageNote = t.salvageNote();
+                    position = dataEnd;
+                    return packets > 0;
+                }
                 failure = e;
                 if (packets > 0) {
                     return true;
@@ -260,8 +272,8 @@ public final class Aedat4Reader implements RecordingReader {
         long at = position;
         // a file cut short (copy aborted, recorder crashed) still declares the table position it had
         if (at + 8 > fileSizeBytes) {
-            throw new RecordingFormatException(file, at, "truncated packet header: the file ends "
-                    + (fileSizeBytes - at) + " bytes into the 8-byte header");
+            throw new TruncatedRecordingException(file, at, "truncated packet header: the file ends "
+                    + (fileSizeBytes - at) + " bytes into the 8-byte header", fileSizeBytes - at);
         }
         if (at + 8 > dataEnd) {
             throw new RecordingFormatException(file, at, "packet header runs into the file data table at " + dataEnd);
@@ -286,8 +298,8 @@ public final class Aedat4Reader implements RecordingReader {
                     Aedat4SizeLimitException.compressedSize(size, limit)));
         }
         if (payloadAt + size > fileSizeBytes) {
-            throw new RecordingFormatException(file, at, "truncated packet payload: stream " + streamId + " packet of "
-                    + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt));
+            throw new TruncatedRecordingException(file, at, "truncated packet payload: stream " + streamId + " packet of "
+                    + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt), fileSizeBytes - at);
         }
         if (payloadAt + size > dataEnd) {
             throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
