@@ -76,7 +76,7 @@ public final class FileStabilization {
         if (s.calibrationSegmentUs() != null) {
             notes.add(calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions()));
         }
-        Path temp = OutputFiles.createTemp(out);
+        Path temp = OutputFiles.createTemp(out, notes);
         try {
             StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start);
             OutputFiles.commit(temp, out);
