@@ -143,7 +143,12 @@ public final class FileStabilization {
         long passThrough = 0;
         long skipped;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
-            RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat);
+            RecordingWriter w;
+            try {
+                w = RecordingFiles.create(temp, r.info(), outFormat);
+            } catch (IOException e) {
+                throw OutputFiles.outputFailure(out, e);
+            }
             try {
                 while (true) {
                     long t0 = System.nanoTime();
@@ -156,16 +161,20 @@ public final class FileStabilization {
                     feeder.process(chunk);
                     long t2 = System.nanoTime();
                     warpNs += t2 - t1;
-                    passThrough += writeAll(feeder, w, timing);
+                    passThrough += writeAll(feeder, w, timing, out);
                     if (s.progressBytes() != null) {
                         s.progressBytes().accept(r.position());
                     }
                 }
                 feeder.flush();
-                passThrough += writeAll(feeder, w, timing);
+                passThrough += writeAll(feeder, w, timing, out);
             } finally {
                 long t = System.nanoTime();
-                w.close();
+                try {
+                    w.close();
+                } catch (IOException e) {
+                    throw OutputFiles.outputFailure(out, e);
+                }
                 timing[1] += System.nanoTime() - t;
             }
             skipped = w.skippedPassThrough();
@@ -196,7 +205,7 @@ public final class FileStabilization {
     }
 
     /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
-    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing) throws IOException {
+    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, Path out) throws IOException {
         int passThrough = 0;
         while (true) {
             long t0 = System.nanoTime();
@@ -207,7 +216,11 @@ public final class FileStabilization {
                 return passThrough;
             }
             passThrough += done.passThrough.size();
-            w.write(done);
+            try {
+                w.write(done);
+            } catch (IOException e) {
+                throw OutputFiles.outputFailure(out, e);
+            }
             timing[1] += System.nanoTime() - t1;
         }
     }

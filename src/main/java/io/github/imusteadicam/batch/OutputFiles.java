@@ -1,9 +1,11 @@
 package io.github.imusteadicam.batch;
 
+import io.github.imusteadicam.io.RecordingFormatException;
 import java.io.IOException;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -68,10 +70,35 @@ public final class OutputFiles {
                 if (attempt > 100) {
                     throw e;
                 }
-            } catch (AccessDeniedException e) {
-                // name what the user typed, not the hidden temporary file
-                throw new AccessDeniedException(out.toString(), null, "cannot create a file in the output folder " + dir);
+            } catch (IOException e) {
+                throw outputFailure(out, e);
             }
+        }
+    }
+
+    /**
+     * An I/O failure while making {@code out} as the user should read it: it names {@code out}, what
+     * they typed, and its folder, never the hidden temporary file (permission denied, disk full ...).
+     */
+    public static IOException outputFailure(Path out, IOException e) {
+        if (e instanceof OutputWriteException || e instanceof RecordingFormatException) {
+            return e;
+        }
+        Path dir = out.toAbsolutePath().getParent();
+        String reason = e instanceof FileSystemException f && f.getReason() != null ? f.getReason() : e.getMessage();
+        if (e instanceof AccessDeniedException) {
+            reason = "permission denied";
+        }
+        return new OutputWriteException("cannot write " + out + " (output folder " + dir + "): "
+                + (reason == null || reason.isBlank() ? e.getClass().getSimpleName() : reason), e);
+    }
+
+    /** An output that could not be written; the message names the output, not the input or a temporary file. */
+    public static final class OutputWriteException extends IOException {
+        private static final long serialVersionUID = 1L;
+
+        OutputWriteException(String message, IOException cause) {
+            super(message, cause);
         }
     }
 
@@ -133,8 +160,8 @@ public final class OutputFiles {
                 Files.move(temp, out, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             } catch (AtomicMoveNotSupportedException e) {
                 Files.move(temp, out, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AccessDeniedException e) {
-                throw new AccessDeniedException(out.toString(), null, "cannot replace the output file");
+            } catch (IOException e) {
+                throw outputFailure(out, e);
             }
             LIVE.remove(temp);
         }

@@ -64,7 +64,7 @@ final class ErrorHandling implements CommandLine.IExecutionExceptionHandler, Com
             return "no such file or folder: " + e.getFile() + (e.getReason() != null ? " (" + e.getReason() + ")" : "");
         }
         if (ex instanceof AccessDeniedException e) {
-            return "permission denied: " + e.getFile();
+            return "permission denied: " + e.getFile() + (e.getReason() != null ? " (" + e.getReason() + ")" : "");
         }
         if (ex instanceof FileSystemException e && e.getReason() != null) {
             return e.getFile() + ": " + e.getReason();

@@ -1,6 +1,7 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.OutputFiles;
 import io.github.imusteadicam.batch.StabilizationSummary;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
@@ -126,7 +127,8 @@ public final class StabilizeCommand implements Callable<Integer> {
                     String msg = ErrorHandling.describe(c);
                     String in = inputs.get(i).toString();
                     // most messages already start with the file name
-                    err.println("steadicam stabilize: " + (msg.startsWith(in) ? msg : in + ": " + msg) + " (no output written)");
+                    boolean named = msg.startsWith(in) || c instanceof OutputFiles.OutputWriteException;
+                    err.println("steadicam stabilize: " + (named ? msg : in + ": " + msg) + " (no output written)");
                     if (spec.commandLine().getParseResult().originalArgs().contains("--debug") || !ErrorHandling.isExpected(c)) {
                         c.printStackTrace(err);
                     }

@@ -56,6 +56,17 @@ class HostileInputTest {
         assertTrue(Files.exists(out));
     }
 
+    /** /sys refuses new files even to root (EACCES, or EROFS when mounted read-only). */
+    @Test
+    void anUnwritableOutputFolderIsNamedNotTheTemporaryFile() throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(Path.of("/sys/kernel")), "no /sys (not Linux)");
+        Path out = Path.of("/sys/steadicam-test-output.aedat");
+        CliRun st = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", out.toString());
+        assertEquals(ExitCodes.FAILURE, st.exitCode(), st.toString());
+        assertTrue(st.err().contains("steadicam stabilize: cannot write " + out + " (output folder /sys)"), st.toString());
+        assertFalse(st.err().contains(".part") || st.err().contains("IMU_translBoxes"), st.toString());
+    }
+
     @Test
     void headerOnlyFileSaysNoEvents() throws Exception {
         Path in = tmp.resolve("header.aedat");
