@@ -113,7 +113,7 @@ final class Aedat4Lz4FrameDecoder {
         // a payload that could expand past the limit (LZ4 expands at most 255-fold) is measured first,
         // reading only the compressed bytes, so that a bomb is refused without allocating its output
         if (256L * (end - p) > (long) maxBytes - out.size) {
-            long decoded = decodedFrameSize(src, p, end, blockChecksum, maxBlock);
+            long decoded = decodedFrameSize(src, p, end, blockChecksum, maxBlock, (long) maxBytes - out.size);
             if (decoded > (long) maxBytes - out.size) {
                 throw new Aedat4SizeLimitException(payloadBytes, contentSize, maxBytes);
             }
@@ -194,11 +194,12 @@ final class Aedat4Lz4FrameDecoder {
 
     /**
      * The decompressed size of the frame's blocks from {@code p} on, from the block headers and the LZ4
-     * sequence lengths alone; stops at the first malformed part (decoding reports it), so it is a lower bound.
+     * sequence lengths alone; stops at the first malformed part (decoding reports it), so it is a lower bound,
+     * and as soon as it passes {@code stopAbove}.
      */
-    static long decodedFrameSize(byte[] src, int p, int end, boolean blockChecksum, int maxBlock) {
+    static long decodedFrameSize(byte[] src, int p, int end, boolean blockChecksum, int maxBlock, long stopAbove) {
         long total = 0;
-        while (end - p >= 4) {
+        while (end - p >= 4 && total <= stopAbove) {
             int word = leInt(src, p);
             p += 4;
             int n = word & 0x7FFFFFFF;
