@@ -67,6 +67,21 @@ class HostileInputTest {
         assertFalse(st.err().contains(".part") || st.err().contains("IMU_translBoxes"), st.toString());
     }
 
+    /** The LZ4 bomb of ../shared/data/hostile (9 MB that decode to 2.2 GB): one line, no crash, no stack trace. */
+    @Test
+    void lz4BombIsRefusedInOneLine() throws Exception {
+        Path in = tmp.resolve("bomb.aedat4");
+        try (java.io.InputStream gz = new java.util.zip.GZIPInputStream(
+                Files.newInputStream(CliRun.shared("hostile/lz4_bomb_2.2GB.aedat4.gz")))) {
+            Files.copy(gz, in);
+        }
+        CliRun info = CliRun.of("info", in.toString());
+        assertEquals(ExitCodes.FAILURE, info.exitCode(), info.toString());
+        assertEquals(1, info.err().lines().count(), info.toString());
+        assertTrue(info.err().startsWith("steadicam info: " + in + " at byte 1982: stream 0 (EVTS) packet refused: payload of"
+                + " 9,070,573 compressed bytes") && info.err().contains("over the limit of 67,174,400 bytes"), info.toString());
+    }
+
     @Test
     void headerOnlyFileSaysNoEvents() throws Exception {
         Path in = tmp.resolve("header.aedat");
