@@ -33,6 +33,9 @@ import java.util.Map;
  * (further event or IMU streams, unknown types) as kind "packet", both with the decompressed flatbuffer
  * as payload and the stream id, so that {@link Aedat4Writer} writes them back unchanged.
  *
+ * <p>A packet may decompress to at most what a packet of its stream can hold ({@link Aedat4Stream#maxPacketBytes}),
+ * checked before the memory is allocated: a decompression bomb is refused, not decoded.
+ *
  * <p>Damage is reported as {@link RecordingFormatException} with the packet's byte offset. Time order
  * rule: within the event stream and within the IMU stream, timestamps must not decrease, across packets
  * too (DV and dv-processing write every stream in time order; the stabilizer relies on it). A decrease
