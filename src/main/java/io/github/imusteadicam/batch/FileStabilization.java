@@ -4,9 +4,11 @@ import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.calibration.MotionCalibrator;
 import io.github.imusteadicam.core.calibration.ParameterEstimate;
+import io.github.imusteadicam.core.StabilizerStats;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
-import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingInfo;
@@ -40,6 +42,7 @@ public final class FileStabilization {
      * @param progressBytes told the reader's byte position after each chunk, or null
      * @param autoCalibrate self-calibrate from the recording first (then stabilize with the estimate when it
      *     does not make the output less sharp), or null for no self-calibration
+     * @param readerOptions repairs the readers may make (lenient timestamps, salvage of a cut end)
      */
     public record Settings(
             String outputFormat,
@@ -48,6 +51,7 @@ public final class FileStabilization {
             boolean passThroughWithoutImu,
             boolean holdBack,
             LongConsumer progressBytes,
+            ReaderOptions readerOptions,
             MotionCalibrator.Settings autoCalibrate) {}
 
     private FileStabilization() {}
@@ -61,13 +65,13 @@ public final class FileStabilization {
                 : RecordingFiles.formatForExtension(out);
         long inBytes = Files.size(in);
         StabilizerConfig config;
-        try (RecordingReader r = RecordingFiles.open(in)) {
+        try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
             RecordingInfo info = r.info();
             checkStreams(in, info, s.passThroughWithoutImu());
             config = s.configFor().apply(info);
         }
         if (s.calibrationSegmentUs() != null) {
-            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs()));
+            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions()));
         }
         if (s.autoCalibrate() != null && info0Imu(in)) {
             RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,
@@ -81,7 +85,7 @@ public final class FileStabilization {
             notes.add("  estimate " + cal.decision());
             config = cal.chosen();
         }
-        Path temp = OutputFiles.createTemp(out);
+        Path temp = OutputFiles.createTemp(out, notes);
         try {
             StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start);
             OutputFiles.commit(temp, out);
@@ -100,8 +104,14 @@ public final class FileStabilization {
      */
     public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs)
             throws IOException, StabilizationRefusedException {
+        return calibrateFrom(in, config, segmentUs, ReaderOptions.DEFAULT);
+    }
+
+    /** As {@link #calibrateFrom(Path, StabilizerConfig, long[])}, reading with {@code options}. */
+    public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs, ReaderOptions options)
+            throws IOException, StabilizationRefusedException {
         GyroCalibration cal;
-        try (RecordingReader r = RecordingFiles.open(in)) {
+        try (RecordingReader r = RecordingFiles.open(in, options)) {
             cal = SegmentCalibration.measure(r, config, segmentUs[0], segmentUs[1]);
         }
         String seg = String.format(Locale.ROOT, "--calibrate-from %.3f:%.3f", segmentUs[0] / 1e6, segmentUs[1] / 1e6);
@@ -148,8 +158,13 @@ public final class FileStabilization {
         long[] timing = new long[2];
         long passThrough = 0;
         long skipped;
-        try (RecordingReader r = RecordingFiles.open(in)) {
-            RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat);
+        try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
+            RecordingWriter w;
+            try {
+                w = RecordingFiles.create(temp, r.info(), outFormat);
+            } catch (IOException e) {
+                throw OutputFiles.outputFailure(out, e);
+            }
             try {
                 while (true) {
                     long t0 = System.nanoTime();
@@ -162,23 +177,34 @@ public final class FileStabilization {
                     feeder.process(chunk);
                     long t2 = System.nanoTime();
                     warpNs += t2 - t1;
-                    passThrough += writeAll(feeder, w, timing);
+                    passThrough += writeAll(feeder, w, timing, out);
                     if (s.progressBytes() != null) {
                         s.progressBytes().accept(r.position());
                     }
                 }
                 feeder.flush();
-                passThrough += writeAll(feeder, w, timing);
+                passThrough += writeAll(feeder, w, timing, out);
             } finally {
                 long t = System.nanoTime();
-                w.close();
+                try {
+                    w.close();
+                } catch (IOException e) {
+                    throw OutputFiles.outputFailure(out, e);
+                }
                 timing[1] += System.nanoTime() - t;
             }
             skipped = w.skippedPassThrough();
-            if (r instanceof Aedat2Reader a2 && a2.droppedIncompleteImuSamples() > 0) {
-                notes.add(a2.droppedIncompleteImuSamples() + " incomplete IMU sample(s) dropped by the reader ("
-                        + a2.strayImuWords() + " stray IMU words)");
-            }
+            notes.addAll(r.notes());
+        }
+        StabilizerStats counts = st.stats();
+        if (ImuSampleCheck.mostlyUnusable(counts.imuUnusable, counts.imuUsed)) {
+            throw new StabilizationRefusedException(String.format(Locale.ROOT, "%s: %,d of %,d IMU samples are unusable"
+                    + " (a gyro rate not finite or beyond %.0f deg/s; the first at t=%d us): the gyro stream cannot be"
+                    + " trusted, so nothing was written", in, counts.imuUnusable, counts.imuUnusable + counts.imuUsed
+                    + counts.imuRepeated, ImuSampleCheck.MAX_RATE_DEG_PER_S, st.imuCheck().firstUnusableUs()));
+        }
+        if (counts.imuUnusable > 0) {
+            notes.add(st.imuCheck().describe());
         }
         if (st.stats().imuUsed == 0) {
             if (!s.passThroughWithoutImu()) {
@@ -195,7 +221,7 @@ public final class FileStabilization {
     }
 
     /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
-    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing) throws IOException {
+    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, Path out) throws IOException {
         int passThrough = 0;
         while (true) {
             long t0 = System.nanoTime();
@@ -206,7 +232,11 @@ public final class FileStabilization {
                 return passThrough;
             }
             passThrough += done.passThrough.size();
-            w.write(done);
+            try {
+                w.write(done);
+            } catch (IOException e) {
+                throw OutputFiles.outputFailure(out, e);
+            }
             timing[1] += System.nanoTime() - t1;
         }
     }

@@ -1,6 +1,7 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.OutputFiles;
 import io.github.imusteadicam.batch.StabilizationSummary;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
@@ -81,6 +82,9 @@ public final class StabilizeCommand implements Callable<Integer> {
     StabilizerOptions stabilizer;
 
     @Mixin
+    ReaderRepairOptions repair;
+
+    @Mixin
     DebugOption debugOption;
 
     @CommandLine.Spec
@@ -110,7 +114,7 @@ public final class StabilizeCommand implements Callable<Integer> {
         }
         boolean showBar = !quiet && (progress || System.console() != null);
         Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
-        io.github.imusteadicam.core.calibration.MotionCalibrator.Settings calibration = autoCalibrate
+        io.github.imusteadicam.core.calibration.MotionCalibrator.Settings autoCalibration = autoCalibrate
                 ? stabilizer.calibrationSettings(spec.commandLine().getParseResult()) : null;
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
@@ -121,7 +125,8 @@ public final class StabilizeCommand implements Callable<Integer> {
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
                 FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
-                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), calibration);
+                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), repair.readerOptions(),
+                        autoCalibration);
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
             for (int i = 0; i < futures.size(); i++) {
@@ -134,7 +139,8 @@ public final class StabilizeCommand implements Callable<Integer> {
                     String msg = ErrorHandling.describe(c);
                     String in = inputs.get(i).toString();
                     // most messages already start with the file name
-                    err.println("steadicam stabilize: " + (msg.startsWith(in) ? msg : in + ": " + msg) + " (no output written)");
+                    boolean named = msg.startsWith(in) || c instanceof OutputFiles.OutputWriteException;
+                    err.println("steadicam stabilize: " + (named ? msg : in + ": " + msg) + " (no output written)");
                     if (spec.commandLine().getParseResult().originalArgs().contains("--debug") || !ErrorHandling.isExpected(c)) {
                         c.printStackTrace(err);
                     }

@@ -30,7 +30,8 @@ import java.util.regex.Pattern;
  *
  * <p>Timestamps: timestamp64 = (eventTSOverflow << 31) | timestamp (libcaer TS_OVERFLOW_SHIFT), so there
  * is no wrap to guess. Packets of different types cover overlapping time ranges, so monotonicity is
- * checked per decoded event type: a decrease is an error unless {@link ReaderOptions#lenientTimestamps()}.
+ * checked per decoded event type: a decrease is an error unless {@link ReaderOptions#lenientTimestamps()},
+ * which gives the record the previous time of its stream (clamps) and counts it.
  *
  * <p>Chunks are time slices: for the same reason a chunk only gets the data up to the smallest of the
  * streams' latest timestamps (polarity and, for a camera with an IMU, IMU6); the rest waits for the next
@@ -62,6 +63,8 @@ public final class Aedat3Reader implements RecordingReader {
     private final RecordingInfo info;
     private final int chunkRecords;
     private final boolean lenient;
+    private final boolean salvage;
+    private String salvageNote;
 
     // current packet
     private int type;
@@ -88,6 +91,7 @@ public final class Aedat3Reader implements RecordingReader {
         this.in = in;
         this.chunkRecords = options.chunkRecords();
         this.lenient = options.lenientTimestamps();
+        this.salvage = options.salvage();
         Path file = in.file;
         if (in.size() == 0) {
             throw new RecordingFormatException(file, 0, "empty file (expected an '" + MAGIC + "' header)");
@@ -153,7 +157,7 @@ public final class Aedat3Reader implements RecordingReader {
         return invalidEvents;
     }
 
-    /** Backwards timestamp steps accepted in lenient mode. */
+    /** Backwards timestamp steps clamped in lenient mode. */
     public long nonMonotonicTimestamps() {
         return nonMonotonicTimestamps;
     }
@@ -307,8 +311,8 @@ public final class Aedat3Reader implements RecordingReader {
             done = true;
             int rest = in.buf.remaining();
             if (rest > 0) {
-                pending = new RecordingFormatException(in.file, in.offset(), "truncated packet header: the file ends "
-                        + rest + " bytes into a " + PACKET_HEADER_BYTES + "-byte packet header");
+                cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet header: the file ends "
+                        + rest + " bytes into a " + PACKET_HEADER_BYTES + "-byte packet header", rest));
             }
             return;
         }
@@ -362,9 +366,19 @@ public final class Aedat3Reader implements RecordingReader {
     private void truncated() {
         done = true;
         int complete = number - remaining;
-        pending = new RecordingFormatException(in.file, in.offset(), "truncated packet: the " + typeName(type)
+        cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet: the " + typeName(type)
                 + " packet at byte " + packetOffset + " declares " + number + " events of " + size
-                + " bytes, the file ends after " + complete + " complete ones and " + in.buf.remaining() + " bytes");
+                + " bytes, the file ends after " + complete + " complete ones and " + in.buf.remaining() + " bytes",
+                in.buf.remaining()));
+    }
+
+    /** A salvaging read ends at the last complete event and keeps the note; otherwise the error is pending. */
+    private void cutShort(TruncatedRecordingException e) {
+        if (salvage) {
+            salvageNote = e.salvageNote();
+        } else {
+            pending = e;
+        }
     }
 
     private static int expectedSize(int t) {
@@ -419,10 +433,11 @@ public final class Aedat3Reader implements RecordingReader {
                 continue;
             }
             final int ts = b.getInt(p + 4);
-            final long t = base | ts;
+            long t = base | ts;
             if (ts < 0 || t < last) {
                 if (ts >= 0 && lenient) {
                     nonMonotonicTimestamps++;
+                    t = last;
                 } else {
                     pending = badTime(p, ts, t, last);
                     consumed = (p - b.position()) / POLARITY_SIZE;
@@ -459,10 +474,11 @@ public final class Aedat3Reader implements RecordingReader {
                 continue;
             }
             final int ts = b.getInt(p + 4);
-            final long t = base | ts;
+            long t = base | ts;
             if (ts < 0 || t < lastImuUs) {
                 if (ts >= 0 && lenient) {
                     nonMonotonicTimestamps++;
+                    t = lastImuUs;
                 } else {
                     pending = badTime(p, ts, t, lastImuUs);
                     consumed = (p - b.position()) / IMU6_SIZE;
@@ -487,11 +503,24 @@ public final class Aedat3Reader implements RecordingReader {
     }
 
     private RecordingFormatException badTime(int p, int ts, long t, long last) {
-        String what = ts < 0
-                ? "negative event timestamp " + ts
-                : "timestamp goes backwards from " + last + " to " + t + " us within the " + typeName(type)
-                        + " stream; open with ReaderOptions.lenientTimestamps to accept it";
-        return new RecordingFormatException(in.file, in.offsetOf(p), what);
+        if (ts < 0) {
+            return new RecordingFormatException(in.file, in.offsetOf(p), "negative event timestamp " + ts);
+        }
+        return new TimestampOrderException(in.file, in.offsetOf(p), "timestamp goes backwards from " + last + " to " + t
+                + " us within the " + typeName(type) + " stream");
+    }
+
+    @Override
+    public java.util.List<String> notes() {
+        java.util.List<String> notes = new java.util.ArrayList<>();
+        if (salvageNote != null) {
+            notes.add(salvageNote);
+        }
+        if (nonMonotonicTimestamps > 0) {
+            notes.add(String.format(java.util.Locale.ROOT, "%,d timestamp(s) repaired (clamped to the previous one of"
+                    + " their stream)", nonMonotonicTimestamps));
+        }
+        return notes;
     }
 
     /** One piece of a non-decoded packet as a self-contained packet (header with the piece's count). */

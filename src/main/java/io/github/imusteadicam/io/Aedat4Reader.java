@@ -33,6 +33,9 @@ import java.util.Map;
  * (further event or IMU streams, unknown types) as kind "packet", both with the decompressed flatbuffer
  * as payload and the stream id, so that {@link Aedat4Writer} writes them back unchanged.
  *
+ * <p>A packet may decompress to at most what a packet of its stream can hold ({@link Aedat4Stream#maxPacketBytes}),
+ * checked before the memory is allocated: a decompression bomb is refused, not decoded.
+ *
  * <p>Damage is reported as {@link RecordingFormatException} with the packet's byte offset. Time order
  * rule: within the event stream and within the IMU stream, timestamps must not decrease, across packets
  * too (DV and dv-processing write every stream in time order; the stabilizer relies on it). A decrease
@@ -51,6 +54,13 @@ public final class Aedat4Reader implements RecordingReader {
         boolean skipFrames;
         int targetEventsPerChunk = 65_536;
         int maxPacketsPerChunk = 64;
+        boolean salvage;
+
+        /** A file cut inside its last packet ends at the packet before (see {@link ReaderOptions#salvage()}). */
+        public Options salvage(boolean salvage) {
+            this.salvage = salvage;
+            return this;
+        }
 
         /** Frame packets are skipped without being decompressed (saves time and memory). */
         public Options skipFrames(boolean skip) {
@@ -96,6 +106,7 @@ public final class Aedat4Reader implements RecordingReader {
     private long lastEventUs = Long.MIN_VALUE;
     private long lastImuUs = Long.MIN_VALUE;
     private RecordingFormatException failure;
+    private String salvageNote;
 
     private Aedat4Reader(Path file, FileChannel channel, Options options) throws IOException {
         this.file = file;
@@ -216,6 +227,11 @@ public final class Aedat4Reader implements RecordingReader {
     }
 
     @Override
+    public List<String> notes() {
+        return salvageNote == null ? List.of() : List.of(salvageNote);
+    }
+
+    @Override
     public boolean read(RecordingChunk chunk) throws IOException {
         chunk.clear();
         if (failure != null) {
@@ -238,6 +254,12 @@ public final class Aedat4Reader implements RecordingReader {
                 while (chunk.passThrough.size() > pass) {
                     chunk.passThrough.remove(chunk.passThrough.size() - 1);
                 }
+                if (options.salvage && e instanceof TruncatedRecordingException t) {
+                    // a salvaging read ends at the last complete packet
+                    salvageNote = t.salvageNote();
+                    position = dataEnd;
+                    return packets > 0;
+                }
                 failure = e;
                 if (packets > 0) {
                     return true;
@@ -253,8 +275,8 @@ public final class Aedat4Reader implements RecordingReader {
         long at = position;
         // a file cut short (copy aborted, recorder crashed) still declares the table position it had
         if (at + 8 > fileSizeBytes) {
-            throw new RecordingFormatException(file, at, "truncated packet header: the file ends "
-                    + (fileSizeBytes - at) + " bytes into the 8-byte header");
+            throw new TruncatedRecordingException(file, at, "truncated packet header: the file ends "
+                    + (fileSizeBytes - at) + " bytes into the 8-byte header", fileSizeBytes - at);
         }
         if (at + 8 > dataEnd) {
             throw new RecordingFormatException(file, at, "packet header runs into the file data table at " + dataEnd);
@@ -267,18 +289,24 @@ public final class Aedat4Reader implements RecordingReader {
         if (size < 0 || size > Aedat4PayloadCodec.MAX_PAYLOAD_BYTES) {
             throw new RecordingFormatException(file, at, "packet size " + (size & 0xFFFFFFFFL) + " is not plausible");
         }
-        if (payloadAt + size > fileSizeBytes) {
-            throw new RecordingFormatException(file, at, "truncated packet payload: stream " + streamId + " packet of "
-                    + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt));
-        }
-        if (payloadAt + size > dataEnd) {
-            throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
-        }
         Aedat4Stream stream = streams.get(streamId);
         if (stream == null) {
             throw new RecordingFormatException(file, at, "packet for stream id " + streamId + ", which the header does not declare");
         }
         String type = stream.typeIdentifier();
+        int limit = stream.maxPacketBytes();
+        // no codec expands a payload that holds at most limit bytes past limit + limit/255 + a frame header
+        if (size > limit + limit / 255 + 1024) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type,
+                    Aedat4SizeLimitException.compressedSize(size, limit)));
+        }
+        if (payloadAt + size > fileSizeBytes) {
+            throw new TruncatedRecordingException(file, at, "truncated packet payload: stream " + streamId + " packet of "
+                    + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt), fileSizeBytes - at);
+        }
+        if (payloadAt + size > dataEnd) {
+            throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
+        }
         if (options.skipFrames && Aedat4Stream.FRAME.equals(type)) {
             position = payloadAt + size;
             return false;
@@ -288,7 +316,7 @@ public final class Aedat4Reader implements RecordingReader {
         }
         readFully(ByteBuffer.wrap(compressed, 0, size), payloadAt);
         try {
-            int n = codec.decompress(compressed, 0, size, raw);
+            int n = codec.decompress(compressed, 0, size, raw, limit);
             flat.wrap(raw.buf, n);
             if (n < 12) {
                 throw new Aedat4DataException("decompressed payload of " + n + " bytes is too short for a flatbuffer");
@@ -318,10 +346,19 @@ public final class Aedat4Reader implements RecordingReader {
             }
             position = payloadAt + size;
             return content;
+        } catch (Aedat4SizeLimitException e) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type, e), e);
         } catch (Aedat4DataException e) {
             throw new RecordingFormatException(file, at, "stream " + streamId + " (" + type + ") packet of " + size
                     + " bytes: " + e.getMessage(), e);
         }
+    }
+
+    private static String sizeLimitMessage(int streamId, String type, Aedat4SizeLimitException e) {
+        String holds = Aedat4Stream.FRAME.equals(type) ? "one frame of the stream's size"
+                : String.format("%,d events", Aedat4Stream.MAX_EVENTS_PER_PACKET);
+        return "stream " + streamId + " (" + type + ") packet refused: " + e.getMessage()
+                + " (a packet of this stream holds at most " + holds + "); damaged or a decompression bomb";
     }
 
     private boolean decodeEvents(EventBatch events) throws Aedat4DataException {

@@ -2,6 +2,7 @@ package io.github.imusteadicam.core.calibration;
 
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.util.Arrays;
 
@@ -108,8 +109,8 @@ public final class CalibrationCollector {
         if (full || tooLate(timestampUs)) {
             return false;
         }
-        if (imu > 0 && timestampUs <= imuT[imu - 1]) {
-            return true;
+        if ((imu > 0 && timestampUs <= imuT[imu - 1]) || !ImuSampleCheck.usable(gx, gy, gz)) {
+            return true; // a repeat, or a sample the IMU sanity policy skips: a calibration never sees it
         }
         imuT[imu] = timestampUs;
         axes.toCamera(gx, gy, gz, cam);
