@@ -82,7 +82,7 @@ public final class JaerFilterBenchmark {
         List<Entry> entries = new ArrayList<>();
         entries.add(entry("iterate only", chip, new IterateOnlyFilter(chip), sp));
         Steadicam jaer = new Steadicam(chip);
-        jaer.setHemisphereViewEnabled(false);
+        System.out.println(hemisphereViewOff(jaer));
         entries.add(entry("jAER Steadicam", chip, jaer, sp));
         ImuSteadicam ours = SteadicamTestChips.freshFilter(chip);
         entries.add(entry("ImuSteadicam EXTRAPOLATE", chip, ours, sp));
@@ -134,6 +134,21 @@ public final class JaerFilterBenchmark {
         }
         System.out.printf(Locale.ROOT, "baseline median %.2f ns/event; ImuSteadicam status: %s%n", base, ours.getStatus());
         System.exit(0); // the chip's threads are not daemons
+    }
+
+    /**
+     * Turns jAER Steadicam's hemisphere view off where it has one: only jAER master has the view and
+     * {@code setHemisphereViewEnabled}; the 3.3.0 release tag has neither, so there is nothing to turn off.
+     */
+    static String hemisphereViewOff(Steadicam s) {
+        try {
+            Steadicam.class.getMethod("setHemisphereViewEnabled", boolean.class).invoke(s, false);
+            return "jAER Steadicam: hemisphere view turned off";
+        } catch (NoSuchMethodException e) {
+            return "jAER Steadicam: this jAER has no setHemisphereViewEnabled (the 3.3.0 release tag has no hemisphere view)";
+        } catch (ReflectiveOperationException e) {
+            throw new IllegalStateException("could not turn jAER Steadicam's hemisphere view off", e);
+        }
     }
 
     static Entry entry(String name, DAVIS240C chip, EventFilter2D f, SimJaerPackets sp) {

@@ -71,13 +71,6 @@ public class IMUSample {
         track(ts);
     }
 
-    /** Like {@link #IMUSample(int, short[])} but does not touch the global interval statistics. */
-    public static IMUSample fromRawUntracked(int ts, short[] buf) {
-        IMUSample s = new IMUSample();
-        s.copyRaw(ts, buf);
-        return s;
-    }
-
     private void copyRaw(int ts, short[] buf) {
         timestampUs = ts;
         System.arraycopy(buf, 0, data, 0, SIZE_EVENTS);
