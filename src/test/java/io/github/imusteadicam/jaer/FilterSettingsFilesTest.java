@@ -30,7 +30,7 @@ import org.junit.jupiter.api.Test;
  * the imported node reads those values.
  */
 class FilterSettingsFilesTest {
-    static final Set<String> JAER_CHIPS = Set.of("DAVIS240C", "Davis346B");
+    static final Set<String> JAER_CHIPS = Set.of("DAVIS240C", "Davis346B", "DVXplorer");
     static final String SCRATCH = "imusteadicam-filter-settings-test";
 
     static List<Path> files() throws Exception {
@@ -42,7 +42,7 @@ class FilterSettingsFilesTest {
     @Test
     void everyFileImportsAndMatchesTheFiltersProperties() throws Exception {
         List<Path> files = files();
-        assertTrue(files.size() >= 4, "filters/ holds the DAVIS240C and DAVIS346 settings: " + files);
+        assertTrue(files.size() >= 6, "filters/ holds the DAVIS240C, DAVIS346 and DVXplorer settings: " + files);
         Map<String, PropertyDescriptor> props = new HashMap<>();
         for (PropertyDescriptor p : Introspector.getBeanInfo(ImuSteadicam.class, net.sf.jaer.eventprocessing.EventFilter2D.class).getPropertyDescriptors()) {
             if (p.getReadMethod() != null && p.getWriteMethod() != null) {

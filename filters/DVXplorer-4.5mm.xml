@@ -1,0 +1,38 @@
+<?xml version="1.0" encoding="UTF-8" standalone="no"?>
+<!DOCTYPE preferences SYSTEM "http://java.sun.com/dtd/preferences.dtd">
+<!-- IMU Steadicam for a DVXplorer (jAER chip class DVXplorer, 640x480, 9 um pixels) behind a 4.5 mm lens.
+     Load in jAER: filter window, File > Import preferences... Replaces the chip's filter chain with
+     ImuSteadicam (FilterFrame.filters). See docs/jaer.md. -->
+<preferences EXTERNAL_XML_VERSION="1.0">
+  <root type="user">
+    <map/>
+    <node name="jaer">
+      <map/>
+      <node name="chips">
+        <map/>
+        <node name="DVXplorer">
+          <map>
+            <entry key="FilterFrame.filters" value="rO0ABXNyABNqYXZhLnV0aWwuQXJyYXlMaXN0eIHSHZnHYZ0DAAFJAARzaXpleHAAAAABdwQAAAABdAAoaW8uZ2l0aHViLmltdXN0ZWFkaWNhbS5qYWVyLkltdVN0ZWFkaWNhbXg="/>
+          </map>
+          <node name="ImuSteadicam">
+            <map>
+              <entry key="ImuSteadicam.filterEnabled" value="true"/>
+              <entry key="ImuSteadicam.lensFocalLengthMm" value="4.5"/>
+              <entry key="ImuSteadicam.tauPanTiltMs" value="1000.0"/>
+              <entry key="ImuSteadicam.tauRollMs" value="1000.0"/>
+              <entry key="ImuSteadicam.resetLimitDeg" value="30.0"/>
+              <entry key="ImuSteadicam.warpModel" value="ROTATION"/>
+              <entry key="ImuSteadicam.integration" value="QUATERNION"/>
+              <entry key="ImuSteadicam.imuTimeOffsetMs" value="0.0"/>
+              <entry key="ImuSteadicam.axisPreset" value="JAER_IMUSAMPLE"/>
+              <entry key="ImuSteadicam.offArrayPolicy" value="FLAG"/>
+              <entry key="ImuSteadicam.lateEvents" value="AUTO"/>
+              <entry key="ImuSteadicam.bufferLimitMs" value="100.0"/>
+              <entry key="ImuSteadicam.calibrationSamples" value="1000"/>
+            </map>
+          </node>
+        </node>
+      </node>
+    </node>
+  </root>
+</preferences>
