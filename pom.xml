@@ -87,6 +87,19 @@
 
   <build>
     <directory>${steadicam.buildDir}</directory>
+    <resources>
+      <resource>
+        <directory>${project.basedir}/src/main/resources</directory>
+      </resource>
+      <!-- The ready-made jAER settings, for `steadicam jaer install` to put into jAER's filterSettings folder. -->
+      <resource>
+        <directory>${project.basedir}/filters</directory>
+        <targetPath>io/github/imusteadicam/jaer/presets</targetPath>
+        <includes>
+          <include>*.xml</include>
+        </includes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -11,6 +11,7 @@ import java.nio.file.StandardCopyOption;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Enumeration;
 import java.util.HexFormat;
 import java.util.LinkedHashMap;
@@ -26,7 +27,9 @@ import java.util.zip.ZipOutputStream;
  * named in allowlists inside its jAER.jar, so installing is two steps: copy the plugin jar into
  * DIR/jars (the launcher puts every jar there on the class path) and add the filter's class name to
  * both allowlists, after keeping a backup of the original jAER.jar. Both steps are idempotent; a
- * jAER update replaces jAER.jar and undoes the second one, so install again after updating.
+ * jAER update replaces jAER.jar and undoes the second one, so install again after updating. The
+ * ready-made settings (filters/ of the project, bundled in the jar) go into DIR/filterSettings, the folder
+ * jAER's filter window opens for "Import preferences..." (jAER runs from DIR).
  *
  * <p>Uses no jAER types: it edits files only.
  */
@@ -40,6 +43,12 @@ public final class JaerInstaller {
     static final String PLUGIN_JAR_NAME = "imu-steadicam.jar";
     static final String BACKUP_NAME = "jAER.jar.imu-steadicam-backup";
     static final String RECORD_NAME = "imu-steadicam.install.properties";
+    /** Where the ready-made settings are in the jar (copied there from filters/ by the build). */
+    static final String PRESET_RESOURCES = "io/github/imusteadicam/jaer/presets";
+    /** jAER's default folder for filter settings files, relative to the folder jAER runs in. */
+    static final String SETTINGS_DIR = "filterSettings";
+    /** Prefix of the installed settings files' names, so that they sort together and are known as ours. */
+    static final String PRESET_PREFIX = "ImuSteadicam-";
 
     /** What an install or uninstall did, for the command's output. */
     public record Outcome(List<String> actions) {
@@ -101,6 +110,7 @@ public final class JaerInstaller {
         } else {
             actions.add(FILTER_CLASS + " was already in the allowlists of " + jaerJar);
         }
+        installPresets(actions);
         Properties record = new Properties();
         record.setProperty("jaerJarSha256", sha256(jaerJar));
         record.setProperty("filterClass", FILTER_CLASS);
@@ -144,8 +154,93 @@ public final class JaerInstaller {
         if (Files.deleteIfExists(jarsDir.resolve(PLUGIN_JAR_NAME))) {
             actions.add("deleted " + jarsDir.resolve(PLUGIN_JAR_NAME));
         }
+        uninstallPresets(actions);
         Files.deleteIfExists(recordFile);
         return new Outcome(actions);
+    }
+
+    /**
+     * Copies the bundled settings into DIR/filterSettings as ImuSteadicam-NAME.xml. A file of that name
+     * with other contents (the user edited it) is kept and said so.
+     */
+    private void installPresets(List<String> actions) throws IOException {
+        Map<String, byte[]> presets = bundledPresets();
+        if (presets.isEmpty()) {
+            actions.add("no ready-made settings in this build (filters/ was not bundled)");
+            return;
+        }
+        Path dir = jaerHome.resolve(SETTINGS_DIR);
+        Files.createDirectories(dir);
+        List<String> written = new ArrayList<>();
+        for (Map.Entry<String, byte[]> p : presets.entrySet()) {
+            Path target = dir.resolve(PRESET_PREFIX + p.getKey());
+            if (Files.isRegularFile(target) && !Arrays.equals(Files.readAllBytes(target), p.getValue())) {
+                actions.add("kept " + target + ": it differs from this version's " + p.getKey() + " (edited?)");
+                continue;
+            }
+            Files.write(target, p.getValue());
+            written.add(target.getFileName().toString());
+        }
+        if (!written.isEmpty()) {
+            actions.add("settings for File > Import preferences... in jAER's filter window: " + String.join(", ", written)
+                    + " in " + dir);
+        }
+    }
+
+    /** Deletes the installed settings files that are unchanged; edited ones are kept and said so. */
+    private void uninstallPresets(List<String> actions) throws IOException {
+        Path dir = jaerHome.resolve(SETTINGS_DIR);
+        for (Map.Entry<String, byte[]> p : bundledPresets().entrySet()) {
+            Path target = dir.resolve(PRESET_PREFIX + p.getKey());
+            if (!Files.isRegularFile(target)) {
+                continue;
+            }
+            if (Arrays.equals(Files.readAllBytes(target), p.getValue())) {
+                Files.delete(target);
+                actions.add("deleted " + target);
+            } else {
+                actions.add("kept " + target + ": it was changed after the install");
+            }
+        }
+    }
+
+    /** The ready-made settings bundled with this class (file name to bytes), read from its jar or classes folder. */
+    static Map<String, byte[]> bundledPresets() throws IOException {
+        Map<String, byte[]> out = new java.util.TreeMap<>();
+        java.security.CodeSource src = JaerInstaller.class.getProtectionDomain().getCodeSource();
+        if (src == null) {
+            return out;
+        }
+        Path here;
+        try {
+            here = Path.of(src.getLocation().toURI());
+        } catch (java.net.URISyntaxException | IllegalArgumentException e) {
+            return out;
+        }
+        if (Files.isDirectory(here)) {
+            Path dir = here.resolve(PRESET_RESOURCES);
+            if (Files.isDirectory(dir)) {
+                try (java.util.stream.Stream<Path> s = Files.list(dir)) {
+                    for (Path p : (Iterable<Path>) s.filter(f -> f.getFileName().toString().endsWith(".xml"))::iterator) {
+                        out.put(p.getFileName().toString(), Files.readAllBytes(p));
+                    }
+                }
+            }
+        } else if (Files.isRegularFile(here)) {
+            try (ZipFile zip = new ZipFile(here.toFile())) {
+                Enumeration<? extends ZipEntry> e = zip.entries();
+                while (e.hasMoreElements()) {
+                    ZipEntry z = e.nextElement();
+                    String n = z.getName();
+                    if (n.startsWith(PRESET_RESOURCES + "/") && n.endsWith(".xml") && n.indexOf('/', PRESET_RESOURCES.length() + 1) < 0) {
+                        try (InputStream in = zip.getInputStream(z)) {
+                            out.put(n.substring(PRESET_RESOURCES.length() + 1), in.readAllBytes());
+                        }
+                    }
+                }
+            }
+        }
+        return out;
     }
 
     /** True when the plugin jar is in DIR/jars and the class name is in both allowlists. */

@@ -80,6 +80,34 @@ class JaerInstallerTest {
     }
 
     @Test
+    void installPutsEveryPresetIntoJaersFilterSettingsFolderAndUninstallTakesThemOutButKeepsEditedOnes() throws IOException {
+        java.util.List<String> presets;
+        try (java.util.stream.Stream<Path> s = Files.list(Path.of("filters"))) {
+            presets = s.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".xml")).sorted().toList();
+        }
+        assertTrue(presets.size() >= 6, presets.toString());
+        JaerInstaller inst = new JaerInstaller(home);
+        String out = inst.install(plugin, false).toString();
+        Path dir = home.resolve("filterSettings");
+        for (String n : presets) {
+            Path installed = dir.resolve("ImuSteadicam-" + n);
+            assertArrayEquals(Files.readAllBytes(Path.of("filters", n)), Files.readAllBytes(installed), n);
+            assertTrue(out.contains(installed.getFileName().toString()), out);
+        }
+        Path edited = dir.resolve("ImuSteadicam-" + presets.get(0));
+        Files.writeString(edited, "my own settings");
+        String again = inst.install(plugin, false).toString();
+        assertTrue(again.contains("kept " + edited), again);
+        assertEquals("my own settings", Files.readString(edited));
+        String removed = inst.uninstall().toString();
+        assertTrue(removed.contains("kept " + edited), removed);
+        assertEquals("my own settings", Files.readString(edited));
+        for (String n : presets.subList(1, presets.size())) {
+            assertFalse(Files.exists(dir.resolve("ImuSteadicam-" + n)), n);
+        }
+    }
+
+    @Test
     void installIsIdempotent() throws IOException {
         JaerInstaller inst = new JaerInstaller(home);
         inst.install(plugin, false);
