@@ -39,19 +39,37 @@ import net.sf.jaer.graphics.FrameAnnotater;
  */
 @Description("Gyro stabilization of DVS events: per-event timing, exact rotation model, checked calibration (IMU Steadicam)")
 @DevelopmentStatus(DevelopmentStatus.Status.Experimental)
-@Help("<html><b>IMU Steadicam</b> removes the image motion caused by camera rotation, using the DAVIS camera's gyro."
-        + "<ul><li>Set <i>lensFocalLengthMm</i> to your lens (the pixel pitch comes from the chip).</li>"
-        + "<li>Hold the camera still and press <i>CalibrateGyro</i> once: it measures the gyro's zero-rate offset and"
-        + " refuses if the camera moved.</li>"
-        + "<li><i>lateEvents</i>: AUTO (default) adds no latency while the IMU comes first (live cameras, AEDAT-2/3 files)"
-        + " and buffers once the IMU comes after the events (AEDAT-4 files); EXTRAPOLATE never waits; BUFFER always"
-        + " waits for the IMU (up to one slice of latency) and interpolates every event.</li></ul>"
-        + "The red rectangle is the camera's current view in the stabilized image; it relaxes back with the tau"
-        + " time constants. See docs/jaer.md of the project for every property.</html>")
+@Help("<html><b>IMU Steadicam</b> removes from the DVS events the image motion that rotating the camera causes, using"
+        + " the camera's gyro: every event is moved to where it would have been seen without the rotation since the"
+        + " reference view, with the orientation at its own timestamp. The method is that of T. Delbruck, V. Villanueva"
+        + " and L. Longinotti, <i>Integration of dynamic vision sensor with inertial measurement unit for electronically"
+        + " stabilized event-based vision</i>, ISCAS 2014 (jAER's Steadicam filter), with the exact rotation model."
+        + "<h3>Use</h3><ol>"
+        + "<li>Set <i>lensFocalLengthMm</i> to the lens on the camera (the pixel pitch comes from the chip).</li>"
+        + "<li>Calibrate the gyro once per camera: put the camera down so that it does not move, press <i>Calibrate"
+        + " Gyro</i> and wait about a second (<i>calibrationSamples</i> gyro samples). The overlay and <i>status</i> show"
+        + " the progress and the result; if the camera moved, the calibration is refused with the measured motion. The"
+        + " offset is stored with the chip's preferences; the <i>Defaults</i> button keeps it, <i>Erase Calibration</i>"
+        + " forgets it.</li>"
+        + "<li>Move the camera: the red rectangle is the camera's current view in the stabilized image. It relaxes back"
+        + " to the live view with <i>tauPanTiltMs</i> and <i>tauRollMs</i> and jumps back when an angle exceeds"
+        + " <i>resetLimitDeg</i>; <i>Reset Transform</i> does it at once.</li></ol>"
+        + "<h3>Good to know</h3><ul>"
+        + "<li><i>lateEvents</i>: AUTO (the default) adds no latency while the IMU comes first (live cameras, AEDAT-2/3"
+        + " files) and waits for the IMU once it comes after the events (AEDAT-4 files).</li>"
+        + "<li>Events moved off the pixel array are flagged (later filters skip them) or dropped: <i>offArrayPolicy</i>.</li>"
+        + "<li><i>showOverlay</i> and <i>showOverlayText</i> switch the drawing and its text off.</li>"
+        + "<li>The image moves twice as much instead of standing still: the gyro axes do not match the camera;"
+        + " try another <i>axisPreset</i>.</li></ul>"
+        + "Every property has a tooltip. Project, documentation and the command-line tool for recorded files: "
+        + "<a href=\"" + ImuSteadicam.PROJECT_URL + "\">" + ImuSteadicam.PROJECT_URL + "</a></html>")
 public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
+    /** Where the project lives (shown in the help). */
+    public static final String PROJECT_URL = "https://github.com/imusteadicam/imu-steadicam";
+
     private static final String G_LENS = "Lens and IMU", G_MOTION = "Transform", G_EVENTS = "Events",
-            G_CALIBRATION = "Calibration";
+            G_CALIBRATION = "Calibration", G_DISPLAY = "Display";
 
     private final SteadicamSettings settings = new SteadicamSettings(); // guarded by itself
     private final float[] storedBiasDegPerS = new float[3];
@@ -73,61 +91,139 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** What the annotation needs, copied per packet; the annotation (GL thread) draws from it. */
     private volatile OverlayInputs overlayInputs;
 
+    /** Preference keys of the stored gyro bias per camera axis (deg/s). */
+    static final String[] BIAS_KEYS = {"gyroBiasXDegPerS", "gyroBiasYDegPerS", "gyroBiasZDegPerS"};
+
     private record OverlayInputs(double[] h, int widthPx, int heightPx, String firstLine, String calibrationLine,
                                  boolean stabilizing) {
     }
     private final TransformOverlay overlay = new TransformOverlay();
+    private final PanelStatusField statusField = new PanelStatusField(this);
+    /** Display only (GUI thread writes, GL thread reads): not part of the stabilizer's settings. */
+    private volatile boolean showOverlay;
+    private volatile boolean showOverlayText;
 
     public ImuSteadicam(AEChip chip) {
         super(chip);
-        SteadicamSettings d = new SteadicamSettings();
-        settings.tauPanTiltMs = getFloat("tauPanTiltMs", d.tauPanTiltMs);
-        settings.tauRollMs = getFloat("tauRollMs", d.tauRollMs);
-        settings.resetLimitDeg = getFloat("resetLimitDeg", d.resetLimitDeg);
-        settings.lensFocalLengthMm = getFloat("lensFocalLengthMm", d.lensFocalLengthMm);
-        settings.warpModel = getEnum("warpModel", WarpModel.class, d.warpModel);
-        settings.integration = getEnum("integration", IntegrationMethod.class, d.integration);
-        settings.imuTimeOffsetMs = getFloat("imuTimeOffsetMs", d.imuTimeOffsetMs);
-        settings.axisPreset = getEnum("axisPreset", AxisPreset.class, d.axisPreset);
-        settings.offArrayPolicy = getEnum("offArrayPolicy", OffArrayPolicy.class, d.offArrayPolicy);
-        settings.lateEvents = getEnum("lateEvents", LateEventPolicy.class, d.lateEvents);
-        settings.bufferLimitMs = getFloat("bufferLimitMs", d.bufferLimitMs);
-        settings.calibrationSamples = getInt("calibrationSamples", d.calibrationSamples);
-        storedBiasDegPerS[0] = getFloat("gyroBiasXDegPerS", 0f);
-        storedBiasDegPerS[1] = getFloat("gyroBiasYDegPerS", 0f);
-        storedBiasDegPerS[2] = getFloat("gyroBiasZDegPerS", 0f);
+        readSettings(settings);
+        showOverlay = getBoolean("showOverlay", true);
+        showOverlayText = getBoolean("showOverlayText", true);
+        // Read past EventFilter.getFloat: what that records is what jAER's Defaults button clears, and the
+        // calibration is a measurement of this camera, not a setting (EraseCalibration forgets it).
+        for (int i = 0; i < 3; i++) {
+            storedBiasDegPerS[i] = getPrefs().getFloat(prefsKeyHeader() + BIAS_KEYS[i], 0f);
+        }
         if (storedBiasDegPerS[0] != 0 || storedBiasDegPerS[1] != 0 || storedBiasDegPerS[2] != 0) {
             calibrationText = String.format(Locale.ROOT, "stored gyro bias (%.3f, %.3f, %.3f) deg/s",
                     storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
         }
 
-        setPropertyTooltip(G_LENS, "lensFocalLengthMm", "focal length of the lens in mm; the pixel pitch comes from the chip "
+        tooltip(G_LENS, "lensFocalLengthMm", "focal length of the lens in mm; the pixel pitch comes from the chip "
                 + "(DAVIS240/346: 18.5 um). Wrong values leave a residual motion proportional to the rotation.");
-        setPropertyTooltip(G_LENS, "axisPreset", "how the gyro axes map to the camera: JAER_IMUSAMPLE for jAER's IMUSample "
+        tooltip(G_LENS, "axisPreset", "how the gyro axes map to the camera: JAER_IMUSAMPLE for jAER's IMUSample "
                 + "(tilt, pan, roll, already sign-corrected); the others are for diagnosing wrong axes");
-        setPropertyTooltip(G_LENS, "imuTimeOffsetMs", "how much later the IMU timestamps are than the motion they measure, ms "
+        tooltip(G_LENS, "imuTimeOffsetMs", "how much later the IMU timestamps are than the motion they measure, ms "
                 + "(the MPU-6150's gyro filter delays about 1.9 ms); positive shifts the IMU earlier");
-        setPropertyTooltip(G_MOTION, "tauPanTiltMs", "high-pass time constant of pan and tilt, ms: the transform relaxes to the "
+        tooltip(G_MOTION, "tauPanTiltMs", "high-pass time constant of pan and tilt, ms: the transform relaxes to the "
                 + "current view with this time constant; 0 = never relax");
-        setPropertyTooltip(G_MOTION, "tauRollMs", "high-pass time constant of roll, ms; 0 = never relax");
-        setPropertyTooltip(G_MOTION, "resetLimitDeg", "when an angle exceeds this many degrees, the transform jumps back to zero");
-        setPropertyTooltip(G_MOTION, "warpModel", "ROTATION: exact image of a camera rotation (K R K^-1); PAPER: the paper's "
+        tooltip(G_MOTION, "tauRollMs", "high-pass time constant of roll, ms; 0 = never relax");
+        tooltip(G_MOTION, "resetLimitDeg", "when an angle exceeds this many degrees, the transform jumps back to zero");
+        tooltip(G_MOTION, "warpModel", "ROTATION: exact image of a camera rotation (K R K^-1); PAPER: the paper's "
                 + "small-angle model (roll rotation plus pan/tilt translation)");
-        setPropertyTooltip(G_MOTION, "integration", "QUATERNION: 3-D integration on the rotation group; PER_AXIS: the paper's "
+        tooltip(G_MOTION, "integration", "QUATERNION: 3-D integration on the rotation group; PER_AXIS: the paper's "
                 + "per-axis sums (exact only for one axis at a time)");
-        setPropertyTooltip(G_MOTION, "resetTransform", "set the transform back to zero (the view as it is now)");
-        setPropertyTooltip(G_EVENTS, "offArrayPolicy", "events warped off the pixel array: FLAG marks them filtered out (later "
+        tooltip(G_MOTION, "resetTransform", "set the transform back to zero (the view as it is now)");
+        tooltip(G_EVENTS, "offArrayPolicy", "events warped off the pixel array: FLAG marks them filtered out (later "
                 + "filters skip them), DROP removes them from the output packet; both are counted");
-        setPropertyTooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: AUTO extrapolates while the IMU comes "
+        tooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: AUTO extrapolates while the IMU comes "
                 + "with or before the events and buffers once IMU is seen arriving more than 3 ms after the events it covers "
                 + "(AEDAT-4 playback); EXTRAPOLATE warps them at once with the "
                 + "last IMU interval extrapolated (no added latency, up to 5 ms ahead); BUFFER holds them until the next IMU "
                 + "sample arrives and interpolates (adds up to one time slice of latency, memory bounded)");
-        setPropertyTooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");
-        setPropertyTooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by CalibrateGyro (1000 = 1 s at 1 kHz)");
-        setPropertyTooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
+        tooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");
+        tooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by CalibrateGyro (1000 = 1 s at 1 kHz)");
+        tooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
                 + "calibrationSamples samples, refused with a message if the camera moved; stored in the preferences");
-        setPropertyTooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero)");
+        tooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero). The Defaults button keeps "
+                + "the calibration: it is a measurement of this camera, not a setting");
+        tooltip(G_DISPLAY, PanelStatusField.PROPERTY, "what the filter is doing: stabilizing with counts, waiting for IMU, or "
+                + "passing events through and why (read-only; the full text is in this field's own tooltip)");
+        tooltip(G_DISPLAY, "showOverlay", "draw the current transform (red rectangle: the camera's view in the stabilized "
+                + "image, blue cross hairs) and the status text over the events");
+        tooltip(G_DISPLAY, "showOverlayText", "draw the status and calibration text in the top-left corner (with showOverlay)");
+    }
+
+    /** Sets a property's tooltip as wrapped HTML (jAER shows a plain tooltip as one line, however long). */
+    private void tooltip(String group, String property, String text) {
+        setPropertyTooltip(group, property, WrappedText.tooltip(text));
+    }
+
+    /** Reads every setting from the preferences into {@code s} (a stored value, else the default). */
+    private void readSettings(SteadicamSettings s) {
+        SteadicamSettings d = new SteadicamSettings();
+        s.tauPanTiltMs = getFloat("tauPanTiltMs", d.tauPanTiltMs);
+        s.tauRollMs = getFloat("tauRollMs", d.tauRollMs);
+        s.resetLimitDeg = getFloat("resetLimitDeg", d.resetLimitDeg);
+        s.lensFocalLengthMm = getFloat("lensFocalLengthMm", d.lensFocalLengthMm);
+        s.warpModel = getEnum("warpModel", WarpModel.class, d.warpModel);
+        s.integration = getEnum("integration", IntegrationMethod.class, d.integration);
+        s.imuTimeOffsetMs = getFloat("imuTimeOffsetMs", d.imuTimeOffsetMs);
+        s.axisPreset = getEnum("axisPreset", AxisPreset.class, d.axisPreset);
+        s.offArrayPolicy = getEnum("offArrayPolicy", OffArrayPolicy.class, d.offArrayPolicy);
+        s.lateEvents = getEnum("lateEvents", LateEventPolicy.class, d.lateEvents);
+        s.bufferLimitMs = getFloat("bufferLimitMs", d.bufferLimitMs);
+        s.calibrationSamples = getInt("calibrationSamples", d.calibrationSamples);
+    }
+
+    /**
+     * jAER's Defaults button: removes the stored settings (jAER's part), then puts the running filter on
+     * the defaults too, for every setting, enums included (jAER's panel cannot set an enum from the
+     * stored String default), and tells the panel. The gyro calibration is not a setting and stays.
+     */
+    @Override
+    public java.util.HashMap<String, PrefsKeyClassValueDefault> restoreDefaultPreferences() {
+        java.util.HashMap<String, PrefsKeyClassValueDefault> cleared = super.restoreDefaultPreferences();
+        if (cleared.isEmpty()) {
+            return cleared;
+        }
+        SteadicamSettings old;
+        SteadicamSettings now;
+        synchronized (settings) {
+            old = settings.copy();
+            readSettings(settings);
+            now = settings.copy();
+        }
+        boolean oldShow = showOverlay;
+        boolean oldShowText = showOverlayText;
+        showOverlay = getBoolean("showOverlay", true);
+        showOverlayText = getBoolean("showOverlayText", true);
+        coreDirty = true;
+        policyDirty = true;
+        String kept = String.format(Locale.ROOT, "settings back to their defaults; gyro calibration kept (%.3f, %.3f, %.3f) deg/s",
+                storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
+        commands.add(e -> calibrationText = kept);
+        log.info("ImuSteadicam: " + kept + " (EraseCalibration forgets it)");
+        fireChanges(old, now);
+        getSupport().firePropertyChange("showOverlay", oldShow, showOverlay);
+        getSupport().firePropertyChange("showOverlayText", oldShowText, showOverlayText);
+        return cleared;
+    }
+
+    /** Tells listeners (jAER's panel) about every setting that differs between {@code a} and {@code b}. */
+    private void fireChanges(SteadicamSettings a, SteadicamSettings b) {
+        var s = getSupport();
+        s.firePropertyChange("tauPanTiltMs", a.tauPanTiltMs, b.tauPanTiltMs);
+        s.firePropertyChange("tauRollMs", a.tauRollMs, b.tauRollMs);
+        s.firePropertyChange("resetLimitDeg", a.resetLimitDeg, b.resetLimitDeg);
+        s.firePropertyChange("lensFocalLengthMm", a.lensFocalLengthMm, b.lensFocalLengthMm);
+        s.firePropertyChange("warpModel", a.warpModel, b.warpModel);
+        s.firePropertyChange("integration", a.integration, b.integration);
+        s.firePropertyChange("imuTimeOffsetMs", a.imuTimeOffsetMs, b.imuTimeOffsetMs);
+        s.firePropertyChange("axisPreset", a.axisPreset, b.axisPreset);
+        s.firePropertyChange("offArrayPolicy", a.offArrayPolicy, b.offArrayPolicy);
+        s.firePropertyChange("lateEvents", a.lateEvents, b.lateEvents);
+        s.firePropertyChange("bufferLimitMs", a.bufferLimitMs, b.bufferLimitMs);
+        s.firePropertyChange("calibrationSamples", a.calibrationSamples, b.calibrationSamples);
     }
 
     private <T extends Enum<T>> T getEnum(String key, Class<T> type, T def) {
@@ -201,10 +297,10 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public void annotate(GLAutoDrawable drawable) {
-        if (!isAnnotationEnabled()) {
+        if (!isAnnotationEnabled() || !showOverlay) {
             return;
         }
-        overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY());
+        overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY(), showOverlayText);
     }
 
     @Override
@@ -291,6 +387,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             log.log(state.equals("noImu") ? Level.WARNING : Level.INFO, "ImuSteadicam: " + text);
         }
         stabilizing = state.equals("stabilizing");
+        statusField.maybeShow(stab.isCalibrating() ? "calibrating" : state, this::getStatus);
         String text = stateText;
         // Only a copy of the transform here: the overlay's geometry is made when it is drawn.
         double[] h = new double[9];
@@ -306,9 +403,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         for (int i = 0; i < 3; i++) {
             storedBiasDegPerS[i] = (float) b[i];
         }
-        putFloat("gyroBiasXDegPerS", storedBiasDegPerS[0]);
-        putFloat("gyroBiasYDegPerS", storedBiasDegPerS[1]);
-        putFloat("gyroBiasZDegPerS", storedBiasDegPerS[2]);
+        for (int i = 0; i < 3; i++) {
+            putFloat(BIAS_KEYS[i], storedBiasDegPerS[i]);
+        }
     }
 
     /** The snapshot the annotation draws, made from the last packet's overlay inputs. */
@@ -345,13 +442,44 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     }
 
     /** What the filter is doing, in one sentence: stabilizing with counts, waiting for IMU, or passing through and why. */
+    @Preferred
     public String getStatus() {
         PacketStabilizer e = engine;
         // The counts are read from the filtering thread's engine as they are: fine for a status line.
         return stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
     }
 
+    /**
+     * Ignores {@code text}: the status is read-only. The setter exists because jAER's panel shows only
+     * properties that have one ({@link PanelStatusField} keeps the field current and not editable).
+     */
+    @Preferred
+    public void setStatus(String text) {
+    }
+
     // ---- GUI properties ---------------------------------------------------------------------------
+
+    public boolean isShowOverlay() {
+        return showOverlay;
+    }
+
+    public void setShowOverlay(boolean show) {
+        boolean old = showOverlay;
+        showOverlay = show;
+        putBoolean("showOverlay", show);
+        getSupport().firePropertyChange("showOverlay", old, show);
+    }
+
+    public boolean isShowOverlayText() {
+        return showOverlayText;
+    }
+
+    public void setShowOverlayText(boolean show) {
+        boolean old = showOverlayText;
+        showOverlayText = show;
+        putBoolean("showOverlayText", show);
+        getSupport().firePropertyChange("showOverlayText", old, show);
+    }
 
     private void changed(String prop, Object old, Object now, boolean core) {
         if (core) {

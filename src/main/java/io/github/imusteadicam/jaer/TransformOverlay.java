@@ -5,18 +5,27 @@ import com.jogamp.opengl.GL2;
 import com.jogamp.opengl.GLAutoDrawable;
 import com.jogamp.opengl.util.awt.TextRenderer;
 import java.awt.Font;
+import java.util.Arrays;
+import java.util.List;
 
 /**
  * Draws an {@link OverlaySnapshot} like the paper's Fig. 4: the current transform as a red rectangle
  * (the array outline mapped through the transform) with blue cross hairs through its centre, and the
- * status / calibration text. All OpenGL lives here. Tolerates a missing drawable or GL context (tests,
+ * status / calibration text, wrapped to the array's width and cut to {@link #MAX_LINES} lines. All
+ * OpenGL lives here. Tolerates a missing drawable or GL context (tests,
  * a viewer that is not shown): then it draws nothing.
  */
 final class TransformOverlay {
+    /** Most text lines drawn: more would cover much of a small array. */
+    static final int MAX_LINES = 4;
     private TextRenderer text;
     private boolean textFailed;
+    // the last text laid out, to wrap only when it changes (GL thread only)
+    private String[] laidOutFrom;
+    private int laidOutForWidthPx;
+    private List<String> laidOut = List.of();
 
-    void draw(GLAutoDrawable drawable, OverlaySnapshot s, int sizeXPx, int sizeYPx) {
+    void draw(GLAutoDrawable drawable, OverlaySnapshot s, int sizeXPx, int sizeYPx, boolean withText) {
         if (drawable == null || s == null || drawable.getGL() == null) {
             return;
         }
@@ -44,10 +53,12 @@ final class TransformOverlay {
             gl.glVertex2f(s.centreXPx() - ay * scale, s.centreYPx() + ax * scale);
             gl.glEnd();
         }
-        drawText(drawable, s, sizeXPx, sizeYPx);
+        if (withText) {
+            drawText(s, sizeXPx, sizeYPx);
+        }
     }
 
-    private void drawText(GLAutoDrawable drawable, OverlaySnapshot s, int sizeXPx, int sizeYPx) {
+    private void drawText(OverlaySnapshot s, int sizeXPx, int sizeYPx) {
         if (textFailed || s.lines().length == 0) {
             return;
         }
@@ -57,10 +68,16 @@ final class TransformOverlay {
             }
             // Text is drawn in chip pixels: scale the 24 pt font down to about 4 % of the array height.
             float scale = Math.max(0.1f, sizeYPx / 25f / 24f);
+            final float fontScale = scale;
+            if (laidOutFrom == null || laidOutForWidthPx != sizeXPx || !Arrays.equals(laidOutFrom, s.lines())) {
+                laidOut = WrappedText.fit(s.lines(), l -> text.getBounds(l).getWidth() * fontScale, sizeXPx - 2.0, MAX_LINES);
+                laidOutFrom = s.lines().clone();
+                laidOutForWidthPx = sizeXPx;
+            }
             text.begin3DRendering();
             text.setColor(1f, 1f, 0.3f, 1f);
             float y = sizeYPx - 6 * scale * 4;
-            for (String line : s.lines()) {
+            for (String line : laidOut) {
                 text.draw3D(line, 1f, y, 0f, scale);
                 y -= 26 * scale;
             }

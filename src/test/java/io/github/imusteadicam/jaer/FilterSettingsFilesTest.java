@@ -45,8 +45,8 @@ class FilterSettingsFilesTest {
         assertTrue(files.size() >= 6, "filters/ holds the DAVIS240C, DAVIS346 and DVXplorer settings: " + files);
         Map<String, PropertyDescriptor> props = new HashMap<>();
         for (PropertyDescriptor p : Introspector.getBeanInfo(ImuSteadicam.class, net.sf.jaer.eventprocessing.EventFilter2D.class).getPropertyDescriptors()) {
-            if (p.getReadMethod() != null && p.getWriteMethod() != null) {
-                props.put(p.getName(), p);
+            if (p.getReadMethod() != null && p.getWriteMethod() != null && !p.getName().equals(PanelStatusField.PROPERTY)) {
+                props.put(p.getName(), p); // the status is read-only (its setter is for jAER's panel)
             }
         }
         for (Path file : files) {
