@@ -141,7 +141,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
                 + "last IMU interval extrapolated (no added latency, up to 5 ms ahead); BUFFER holds them until the next IMU "
                 + "sample arrives and interpolates (adds up to one time slice of latency, memory bounded)");
         tooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");
-        tooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by CalibrateGyro (1000 = 1 s at 1 kHz)");
+        tooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by Calibrate Gyro (1000 = 1 s at 1 kHz)");
         tooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
                 + "calibrationSamples samples, refused with a message if the camera moved; stored in the preferences");
         tooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero). The Defaults button keeps "
@@ -202,7 +202,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         String kept = String.format(Locale.ROOT, "settings back to their defaults; gyro calibration kept (%.3f, %.3f, %.3f) deg/s",
                 storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
         commands.add(e -> calibrationText = kept);
-        log.info("ImuSteadicam: " + kept + " (EraseCalibration forgets it)");
+        log.info("ImuSteadicam: " + kept + " (Erase Calibration forgets it)");
         fireChanges(old, now);
         getSupport().firePropertyChange("showOverlay", oldShow, showOverlay);
         getSupport().firePropertyChange("showOverlayText", oldShowText, showOverlayText);
