@@ -106,8 +106,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public ImuSteadicam(AEChip chip) {
         super(chip);
         readSettings(settings);
-        showOverlay = getBoolean("showOverlay", true);
-        showOverlayText = getBoolean("showOverlayText", true);
+        readDisplaySwitches();
         // Read past EventFilter.getFloat: what that records is what jAER's Defaults button clears, and the
         // calibration is a measurement of this camera, not a setting (EraseCalibration forgets it).
         for (int i = 0; i < 3; i++) {
@@ -195,35 +194,50 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         }
         boolean oldShow = showOverlay;
         boolean oldShowText = showOverlayText;
-        showOverlay = getBoolean("showOverlay", true);
-        showOverlayText = getBoolean("showOverlayText", true);
-        coreDirty = true;
-        policyDirty = true;
-        String kept = String.format(Locale.ROOT, "settings back to their defaults; gyro calibration kept (%.3f, %.3f, %.3f) deg/s",
-                storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
-        commands.add(e -> calibrationText = kept);
-        log.info("ImuSteadicam: " + kept + " (Erase Calibration forgets it)");
-        fireChanges(old, now);
-        getSupport().firePropertyChange("showOverlay", oldShow, showOverlay);
-        getSupport().firePropertyChange("showOverlayText", oldShowText, showOverlayText);
+        readDisplaySwitches();
+        boolean changed = fireChanges(old, now);
+        changed |= fire("showOverlay", oldShow, showOverlay);
+        changed |= fire("showOverlayText", oldShowText, showOverlayText);
+        if (changed) { // jAER's panel calls this twice, the second time with nothing left to change
+            coreDirty = true;
+            policyDirty = true;
+            String kept = String.format(Locale.ROOT, "settings back to their defaults; gyro calibration kept (%.3f, %.3f, %.3f) deg/s",
+                    storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
+            commands.add(e -> calibrationText = kept);
+            log.info("ImuSteadicam: " + kept + " (Erase Calibration forgets it)");
+        }
         return cleared;
     }
 
-    /** Tells listeners (jAER's panel) about every setting that differs between {@code a} and {@code b}. */
-    private void fireChanges(SteadicamSettings a, SteadicamSettings b) {
-        var s = getSupport();
-        s.firePropertyChange("tauPanTiltMs", a.tauPanTiltMs, b.tauPanTiltMs);
-        s.firePropertyChange("tauRollMs", a.tauRollMs, b.tauRollMs);
-        s.firePropertyChange("resetLimitDeg", a.resetLimitDeg, b.resetLimitDeg);
-        s.firePropertyChange("lensFocalLengthMm", a.lensFocalLengthMm, b.lensFocalLengthMm);
-        s.firePropertyChange("warpModel", a.warpModel, b.warpModel);
-        s.firePropertyChange("integration", a.integration, b.integration);
-        s.firePropertyChange("imuTimeOffsetMs", a.imuTimeOffsetMs, b.imuTimeOffsetMs);
-        s.firePropertyChange("axisPreset", a.axisPreset, b.axisPreset);
-        s.firePropertyChange("offArrayPolicy", a.offArrayPolicy, b.offArrayPolicy);
-        s.firePropertyChange("lateEvents", a.lateEvents, b.lateEvents);
-        s.firePropertyChange("bufferLimitMs", a.bufferLimitMs, b.bufferLimitMs);
-        s.firePropertyChange("calibrationSamples", a.calibrationSamples, b.calibrationSamples);
+    private void readDisplaySwitches() {
+        showOverlay = getBoolean("showOverlay", true);
+        showOverlayText = getBoolean("showOverlayText", true);
+    }
+
+    /** Fires a property change when {@code a} and {@code b} differ; true if they did. */
+    private boolean fire(String property, Object a, Object b) {
+        if (java.util.Objects.equals(a, b)) {
+            return false;
+        }
+        getSupport().firePropertyChange(property, a, b);
+        return true;
+    }
+
+    /** Tells listeners (jAER's panel) about every setting that differs between {@code a} and {@code b}; true if any did. */
+    private boolean fireChanges(SteadicamSettings a, SteadicamSettings b) {
+        boolean changed = fire("tauPanTiltMs", a.tauPanTiltMs, b.tauPanTiltMs);
+        changed |= fire("tauRollMs", a.tauRollMs, b.tauRollMs);
+        changed |= fire("resetLimitDeg", a.resetLimitDeg, b.resetLimitDeg);
+        changed |= fire("lensFocalLengthMm", a.lensFocalLengthMm, b.lensFocalLengthMm);
+        changed |= fire("warpModel", a.warpModel, b.warpModel);
+        changed |= fire("integration", a.integration, b.integration);
+        changed |= fire("imuTimeOffsetMs", a.imuTimeOffsetMs, b.imuTimeOffsetMs);
+        changed |= fire("axisPreset", a.axisPreset, b.axisPreset);
+        changed |= fire("offArrayPolicy", a.offArrayPolicy, b.offArrayPolicy);
+        changed |= fire("lateEvents", a.lateEvents, b.lateEvents);
+        changed |= fire("bufferLimitMs", a.bufferLimitMs, b.bufferLimitMs);
+        changed |= fire("calibrationSamples", a.calibrationSamples, b.calibrationSamples);
+        return changed;
     }
 
     private <T extends Enum<T>> T getEnum(String key, Class<T> type, T def) {
