@@ -117,44 +117,66 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
                     storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
         }
 
-        tooltip(G_LENS, "lensFocalLengthMm", "focal length of the lens in mm; the pixel pitch comes from the chip "
+        setPropertyTooltip(G_LENS, "lensFocalLengthMm", "focal length of the lens in mm; the pixel pitch comes from the chip "
                 + "(DAVIS240/346: 18.5 um). Wrong values leave a residual motion proportional to the rotation.");
-        tooltip(G_LENS, "axisPreset", "how the gyro axes map to the camera: JAER_IMUSAMPLE for jAER's IMUSample "
+        setPropertyTooltip(G_LENS, "axisPreset", "how the gyro axes map to the camera: JAER_IMUSAMPLE for jAER's IMUSample "
                 + "(tilt, pan, roll, already sign-corrected); the others are for diagnosing wrong axes");
-        tooltip(G_LENS, "imuTimeOffsetMs", "how much later the IMU timestamps are than the motion they measure, ms "
+        setPropertyTooltip(G_LENS, "imuTimeOffsetMs", "how much later the IMU timestamps are than the motion they measure, ms "
                 + "(the MPU-6150's gyro filter delays about 1.9 ms); positive shifts the IMU earlier");
-        tooltip(G_MOTION, "tauPanTiltMs", "high-pass time constant of pan and tilt, ms: the transform relaxes to the "
+        setPropertyTooltip(G_MOTION, "tauPanTiltMs", "high-pass time constant of pan and tilt, ms: the transform relaxes to the "
                 + "current view with this time constant; 0 = never relax");
-        tooltip(G_MOTION, "tauRollMs", "high-pass time constant of roll, ms; 0 = never relax");
-        tooltip(G_MOTION, "resetLimitDeg", "when an angle exceeds this many degrees, the transform jumps back to zero");
-        tooltip(G_MOTION, "warpModel", "ROTATION: exact image of a camera rotation (K R K^-1); PAPER: the paper's "
+        setPropertyTooltip(G_MOTION, "tauRollMs", "high-pass time constant of roll, ms; 0 = never relax");
+        setPropertyTooltip(G_MOTION, "resetLimitDeg", "when an angle exceeds this many degrees, the transform jumps back to zero");
+        setPropertyTooltip(G_MOTION, "warpModel", "ROTATION: exact image of a camera rotation (K R K^-1); PAPER: the paper's "
                 + "small-angle model (roll rotation plus pan/tilt translation)");
-        tooltip(G_MOTION, "integration", "QUATERNION: 3-D integration on the rotation group; PER_AXIS: the paper's "
+        setPropertyTooltip(G_MOTION, "integration", "QUATERNION: 3-D integration on the rotation group; PER_AXIS: the paper's "
                 + "per-axis sums (exact only for one axis at a time)");
-        tooltip(G_MOTION, "resetTransform", "set the transform back to zero (the view as it is now)");
-        tooltip(G_EVENTS, "offArrayPolicy", "events warped off the pixel array: FLAG marks them filtered out (later "
+        setPropertyTooltip(G_MOTION, "resetTransform", "set the transform back to zero (the view as it is now)");
+        setPropertyTooltip(G_EVENTS, "offArrayPolicy", "events warped off the pixel array: FLAG marks them filtered out (later "
                 + "filters skip them), DROP removes them from the output packet; both are counted");
-        tooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: AUTO extrapolates while the IMU comes "
+        setPropertyTooltip(G_EVENTS, "lateEvents", "events newer than the newest IMU sample: AUTO extrapolates while the IMU comes "
                 + "with or before the events and buffers once IMU is seen arriving more than 3 ms after the events it covers "
                 + "(AEDAT-4 playback); EXTRAPOLATE warps them at once with the "
                 + "last IMU interval extrapolated (no added latency, up to 5 ms ahead); BUFFER holds them until the next IMU "
                 + "sample arrives and interpolates (adds up to one time slice of latency, memory bounded)");
-        tooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");
-        tooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by Calibrate Gyro (1000 = 1 s at 1 kHz)");
-        tooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
+        setPropertyTooltip(G_EVENTS, "bufferLimitMs", "BUFFER: events older than this (event time) are released even without IMU, ms");
+        setPropertyTooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by Calibrate Gyro (1000 = 1 s at 1 kHz)");
+        setPropertyTooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
                 + "calibrationSamples samples, refused with a message if the camera moved; stored in the preferences");
-        tooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero). The Defaults button keeps "
+        setPropertyTooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero). The Defaults button keeps "
                 + "the calibration: it is a measurement of this camera, not a setting");
-        tooltip(G_DISPLAY, PanelStatusField.PROPERTY, "what the filter is doing: stabilizing with counts, waiting for IMU, or "
+        setPropertyTooltip(G_DISPLAY, PanelStatusField.PROPERTY, "what the filter is doing: stabilizing with counts, waiting for IMU, or "
                 + "passing events through and why (read-only; the full text is in this field's own tooltip)");
-        tooltip(G_DISPLAY, "showOverlay", "draw the current transform (red rectangle: the camera's view in the stabilized "
+        setPropertyTooltip(G_DISPLAY, "showOverlay", "draw the current transform (red rectangle: the camera's view in the stabilized "
                 + "image, blue cross hairs) and the status text over the events");
-        tooltip(G_DISPLAY, "showOverlayText", "draw the status and calibration text in the top-left corner (with showOverlay)");
+        setPropertyTooltip(G_DISPLAY, "showOverlayText", "draw the status and calibration text in the top-left corner (with showOverlay)");
+        wrapTooltips();
     }
 
-    /** Sets a property's tooltip as wrapped HTML (jAER shows a plain tooltip as one line, however long). */
-    private void tooltip(String group, String property, String text) {
-        setPropertyTooltip(group, property, WrappedText.tooltip(text));
+    /**
+     * Rewrites every plain tooltip (of a bean property or a doXxx button) as wrapped HTML: jAER shows a
+     * plain tooltip as one line, however long. The groups stay as set.
+     */
+    private void wrapTooltips() {
+        java.util.Set<String> names = new java.util.LinkedHashSet<>();
+        try {
+            for (java.beans.PropertyDescriptor p : java.beans.Introspector.getBeanInfo(getClass()).getPropertyDescriptors()) {
+                names.add(p.getName());
+            }
+        } catch (java.beans.IntrospectionException e) {
+            log.warning("ImuSteadicam: tooltips left unwrapped: " + e);
+        }
+        for (java.lang.reflect.Method m : getClass().getMethods()) {
+            if (m.getName().startsWith("do") && m.getName().length() > 2 && m.getParameterCount() == 0) {
+                names.add(Character.toLowerCase(m.getName().charAt(2)) + m.getName().substring(3));
+            }
+        }
+        for (String name : names) {
+            String tip = getPropertyTooltip(name);
+            if (tip != null && !tip.startsWith("<html>")) {
+                setPropertyTooltip(name, WrappedText.tooltip(tip));
+            }
+        }
     }
 
     /** Reads every setting from the preferences into {@code s} (a stored value, else the default). */
