@@ -24,6 +24,7 @@
     <usb4java.version>1.3.0</usb4java.version>
     <jogl.version>2.6.0</jogl.version>
     <jmh.version>1.37</jmh.version>
+    <jazzer.version>0.30.0</jazzer.version>
     <commons-compress.version>1.28.0</commons-compress.version>
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
     <surefire.version>3.5.2</surefire.version>
@@ -32,6 +33,19 @@
     <!-- X display number used when -Djaer.home=... is given and DISPLAY is unset (Xvfb is started on it). -->
     <jaer.xvfb.display>99</jaer.xvfb.display>
   </properties>
+
+  <dependencyManagement>
+    <dependencies>
+      <!-- one JUnit for every module of it: jazzer-junit would otherwise bring platform 1.9 beside Jupiter 5.11 -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -81,6 +95,13 @@
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- fuzz targets of the readers (src/test/java/.../io/*FuzzTest.java, docs/fuzzing.md) -->
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>${jazzer.version}</version>
       <scope>test</scope>
     </dependency>
   </dependencies>

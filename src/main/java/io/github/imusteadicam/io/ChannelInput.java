@@ -33,7 +33,9 @@ final class ChannelInput implements Closeable {
     ChannelInput(Path file, ByteOrder order) throws IOException {
         this.file = file;
         this.channel = FileChannel.open(file, StandardOpenOption.READ);
-        this.buf = ByteBuffer.allocate(DEFAULT_CAPACITY).order(order);
+        // a small file gets a buffer of its size (it grows for a larger record): opening many small files
+        // (the fuzz targets) spent its time zeroing 1 MB buffers
+        this.buf = ByteBuffer.allocate((int) Math.min(DEFAULT_CAPACITY, Math.max(4096, channel.size()))).order(order);
         buf.limit(0);
     }
 
