@@ -75,4 +75,30 @@ class GyroCalibratorTest {
         uncal.currentRotationVectorRad(r);
         assertEquals(2.0 * 1.999, Math.toDegrees(r[0]), 0.01);
     }
+
+    @Test
+    void nonFiniteSamplesRefuseTheCalibrationInsteadOfMakingANanBias() {
+        for (double bad : new double[] {Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY}) {
+            GyroCalibrator cal = new GyroCalibrator(10);
+            for (int i = 0; !cal.isComplete(); i++) {
+                cal.add(i == 4 ? bad : 0.5, 0.1, -0.2);
+            }
+            GyroCalibration r = cal.result();
+            assertFalse(r.accepted(), "accepted a bias from a sample of " + bad + ": " + r.message());
+            assertTrue(r.message().contains("1 of 10 gyro samples were not finite"), r.message());
+        }
+    }
+
+    @Test
+    void aStabilizerWhoseCaptureEndsOnNanSamplesKeepsItsBiasAndSaysWhy() {
+        Stabilizer s = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS346.withLens(4.0)));
+        s.setBiasDegPerS(0.25, 0, 0);
+        s.startCalibration(5);
+        for (int i = 0; i < 5; i++) {
+            s.addImuSample(1000L * (i + 1), Double.NaN, Double.NaN, Double.NaN); // threw "gyro bias must be finite"
+        }
+        assertFalse(s.isCalibrating());
+        assertFalse(s.lastCalibration().accepted());
+        assertEquals(0.25, s.biasDegPerS()[0]);
+    }
 }

@@ -18,6 +18,8 @@ public final class GyroCalibrator {
     private final double maxDeviationDegPerS;
     private final double[] rates;
     private int count;
+    /** Samples with a NaN or infinite rate on some axis: any one of them refuses the calibration. */
+    private int nonFinite;
 
     public GyroCalibrator(int samplesWanted) {
         this(samplesWanted, DEFAULT_MAX_STD_DEG_PER_S, DEFAULT_MAX_DEVIATION_DEG_PER_S);
@@ -39,6 +41,9 @@ public final class GyroCalibrator {
     /** Adds one camera-frame sample (deg/s). Returns true once enough samples are in. */
     public boolean add(double xDegPerS, double yDegPerS, double zDegPerS) {
         if (count < samplesWanted) {
+            if (!Double.isFinite(xDegPerS) || !Double.isFinite(yDegPerS) || !Double.isFinite(zDegPerS)) {
+                nonFinite++;
+            }
             rates[3 * count] = xDegPerS;
             rates[3 * count + 1] = yDegPerS;
             rates[3 * count + 2] = zDegPerS;
@@ -64,11 +69,17 @@ public final class GyroCalibrator {
         return (double) count / samplesWanted;
     }
 
-    /** Evaluates the samples collected so far (at least 2). */
+    /** Evaluates the samples collected so far (at least 2, all finite). */
     public GyroCalibration result() {
         if (count < 2) {
             return new GyroCalibration(false, new double[3], new double[3], 0, count,
                     "calibration needs at least 2 gyro samples, got " + count);
+        }
+        if (nonFinite > 0) {
+            // a mean over a NaN or an infinity is no bias: refuse here, where the samples are seen
+            return new GyroCalibration(false, new double[3], new double[3], 0, count, String.format(Locale.ROOT,
+                    "calibration refused: %d of %d gyro samples were not finite numbers (NaN or infinite); check the "
+                            + "IMU's gyro scale and retry", nonFinite, count));
         }
         double[] mean = new double[3];
         double[] std = new double[3];
@@ -93,7 +104,7 @@ public final class GyroCalibrator {
             std[a] = Math.sqrt(std[a] / (count - 1));
             worstStd = Math.max(worstStd, std[a]);
         }
-        if (worstStd > maxStdDegPerS || maxDev > maxDeviationDegPerS) {
+        if (!(worstStd <= maxStdDegPerS) || !(maxDev <= maxDeviationDegPerS)) { // NaN-safe: refuse unless within
             String msg = String.format(Locale.ROOT,
                     "calibration refused: the camera moved during the capture (gyro std %s deg/s, largest "
                             + "deviation %.2f deg/s; limits %.2f std, %.2f deviation). Hold the camera still and retry.",
