@@ -59,10 +59,10 @@ public final class Aedat2Reader implements RecordingReader {
     private static final int DVS128_SPECIAL_BITS = 0x80008000;
     private static final int MAX_RUN_BYTES = 1 << 20;
 
-    private static final Pattern GYRO_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuGyroScale\"\\s+value=\"GyroFullScaleDegPerSec(\\d+)\"");
-    private static final Pattern ACCEL_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuAccelScale\"\\s+value=\"ImuAccelScaleG(\\d+)\"");
-    private static final Pattern GYRO_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu3_GYRO_CONFIG\"\\s+value=\"(\\d+)\"");
-    private static final Pattern ACCEL_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu4_ACCEL_CONFIG\"\\s+value=\"(\\d+)\"");
+    private static final Pattern GYRO_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuGyroScale\"\\s+value=\"GyroFullScaleDegPerSec(\\d{1,9})\"");
+    private static final Pattern ACCEL_SCALE = Pattern.compile("key=\"(?:[\\w.]*\\.)?ImuAccelScale\"\\s+value=\"ImuAccelScaleG(\\d{1,9})\"");
+    private static final Pattern GYRO_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu3_GYRO_CONFIG\"\\s+value=\"(\\d{1,9})\"");
+    private static final Pattern ACCEL_CONFIG = Pattern.compile("key=\"(?:[\\w.]*\\.)?imu4_ACCEL_CONFIG\"\\s+value=\"(\\d{1,9})\"");
 
     private final ChannelInput in;
     private final RecordingInfo info;

@@ -65,15 +65,22 @@ final class ChannelInput implements Closeable {
                 throw new RecordingFormatException(file, offset(), "a record of " + n + " bytes is larger than the "
                         + MAX_CAPACITY + "-byte limit");
             }
-            ByteBuffer bigger = ByteBuffer.allocate(Math.max(n, buf.capacity() * 2)).order(buf.order());
-            bufStartOffset += buf.position();
-            bigger.put(buf);
-            bigger.flip();
-            buf = bigger;
+            // never larger than the rest of the file: a record that claims more than the file holds is cut
+            // short (false below), and reading it must not allocate what it claims
+            long left = Math.max(0, channel.size() - offset());
+            int want = (int) Math.min(n, left);
+            if (want > buf.capacity()) {
+                ByteBuffer bigger = ByteBuffer.allocate((int) Math.max(want, Math.min(2L * buf.capacity(), left)))
+                        .order(buf.order());
+                bufStartOffset += buf.position();
+                bigger.put(buf);
+                bigger.flip();
+                buf = bigger;
+            }
         }
         bufStartOffset += buf.position();
         buf.compact();
-        while (!eof && buf.position() < n) {
+        while (!eof && buf.position() < n && buf.hasRemaining()) {
             if (channel.read(buf) < 0) {
                 eof = true;
             }

@@ -12,6 +12,8 @@ import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;
 import java.util.Locale;
 import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 import java.util.logging.Level;
 import net.sf.jaer.Description;
@@ -77,6 +79,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
                                  boolean stabilizing) {
     }
     private final TransformOverlay overlay = new TransformOverlay();
+
+    /** Unexpected exceptions caught at the entry points (any thread): counted, shown in the status, logged once. */
+    private final AtomicLong faults = new AtomicLong();
+    private final AtomicBoolean faultLogged = new AtomicBoolean();
+    private volatile String lastFault;
 
     public ImuSteadicam(AEChip chip) {
         super(chip);
@@ -149,22 +156,59 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public ImuPacket processImu(ImuPacket in) {
-        if (in == null || !prepare()) {
-            return in;
+        try {
+            if (in == null || !prepare()) {
+                return in;
+            }
+            engine.addImu(in);
+            afterPacket();
+        } catch (RuntimeException | LinkageError e) {
+            filteringFault("processImu", e);
         }
-        engine.addImu(in);
-        afterPacket();
         return in;
     }
 
+    /**
+     * Stabilizes the packet. Never throws into jAER's chain (which would disable the filter): an
+     * unexpected exception is counted and logged once, and {@code in} goes on as it is. The failure
+     * comes before any event is touched in the cases known (configuration, IMU, calibration); events
+     * already moved when the warp itself fails stay moved.
+     */
     @Override
     public EventPacket<? extends BasicEvent> filterPacket(EventPacket<? extends BasicEvent> in) {
-        if (in == null || !prepare()) {
+        try {
+            if (in == null || !prepare()) {
+                return in;
+            }
+            EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
+            afterPacket();
+            return result;
+        } catch (RuntimeException | LinkageError e) {
+            filteringFault("filterPacket", e);
             return in;
         }
-        EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
-        afterPacket();
-        return result;
+    }
+
+    /** A fault on the filtering thread: the packet engine may be half-way through, so the next packet builds a new one. */
+    private void filteringFault(String where, Throwable e) {
+        fault(where, e);
+        engine = null; // rebuilt with the stored gyro bias; held events (BUFFER) are dropped with it
+        calibrationRunning = false;
+    }
+
+    /** Counts an unexpected exception of an entry point; the first is logged with its cause, all show in the status. */
+    private void fault(String where, Throwable e) {
+        faults.incrementAndGet();
+        lastFault = where + ": " + e;
+        if (faultLogged.compareAndSet(false, true)) {
+            log.log(Level.WARNING, "ImuSteadicam: unexpected " + e + " in " + where + "; the filter carries on (packets "
+                    + "pass unchanged while it recurs) and counts further errors in its status", e);
+        }
+    }
+
+    /** Unexpected exceptions caught so far (for the status and tests). */
+    long faultCount() {
+        return faults.get();
     }
 
     @SuppressWarnings("unchecked")
@@ -180,8 +224,12 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public void initFilter() {
-        maybeAddListeners(chip);
         coreDirty = true;
+        try {
+            maybeAddListeners(chip);
+        } catch (RuntimeException | LinkageError e) {
+            fault("initFilter", e);
+        }
     }
 
     /** jAER's rewind, reposition, timestamp-reset and file-open notifications reset the transform. */
@@ -191,7 +239,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (name == null) {
             return;
         }
-        super.propertyChange(evt);
+        try {
+            super.propertyChange(evt);
+        } catch (RuntimeException | LinkageError e) {
+            fault("propertyChange", e);
+        }
         switch (name) {
             case "rewound", "respositioned", "timestampsReset", "fileopen" -> resetFilter();
             default -> {
@@ -201,16 +253,24 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public void annotate(GLAutoDrawable drawable) {
-        if (!isAnnotationEnabled()) {
-            return;
+        try {
+            if (!isAnnotationEnabled()) {
+                return;
+            }
+            overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY());
+        } catch (RuntimeException | LinkageError e) {
+            fault("annotate", e);
         }
-        overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY());
     }
 
     @Override
     public synchronized void cleanup() {
-        super.cleanup();
-        overlay.dispose();
+        try {
+            super.cleanup();
+            overlay.dispose();
+        } catch (RuntimeException | LinkageError e) {
+            fault("cleanup", e);
+        }
     }
 
     // ---- filtering-thread plumbing ----------------------------------------------------------------
@@ -258,9 +318,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         return true;
     }
 
-    /** jAER's plain AEChip reports 10 um; a zero or negative pitch would make no camera. */
+    /** jAER's plain AEChip reports 10 um; a pitch that is no plausible number (0.1 um to 1 mm) would make no camera. */
     private static double pitchUm(float um) {
-        return um > 0 ? um : 10.0;
+        return um >= 0.1f && um <= 1000f ? um : 10.0;
     }
 
     private void afterPacket() {
@@ -348,18 +408,37 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public String getStatus() {
         PacketStabilizer e = engine;
         // The counts are read from the filtering thread's engine as they are: fine for a status line.
-        return stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        String status = stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        long n = faults.get();
+        return n == 0 ? status : status + String.format(Locale.ROOT, "; %,d internal error%s, packets passed unchanged "
+                + "(last: %s; see the log)", n, n == 1 ? "" : "s", lastFault);
     }
 
     // ---- GUI properties ---------------------------------------------------------------------------
 
+    /**
+     * After a setter recorded a value: stores it in the preferences under the property's name, marks the
+     * configuration dirty and tells the GUI. Never throws into the GUI (a removed preferences node, a
+     * listener that fails): such an error is counted.
+     */
     private void changed(String prop, Object old, Object now, boolean core) {
         if (core) {
             coreDirty = true;
         } else {
             policyDirty = true;
         }
-        getSupport().firePropertyChange(prop, old, now);
+        try {
+            if (now instanceof Float f) {
+                putFloat(prop, f);
+            } else if (now instanceof Integer i) {
+                putInt(prop, i);
+            } else if (now instanceof Enum<?> en) {
+                putString(prop, en.name());
+            }
+            getSupport().firePropertyChange(prop, old, now);
+        } catch (RuntimeException | LinkageError e) {
+            fault("set " + prop, e);
+        }
     }
 
     private float clamp(String prop, float v) {
@@ -379,7 +458,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.tauPanTiltMs;
             settings.tauPanTiltMs = v;
         }
-        putFloat("tauPanTiltMs", v);
         changed("tauPanTiltMs", old, v, true);
     }
 
@@ -394,7 +472,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.tauRollMs;
             settings.tauRollMs = v;
         }
-        putFloat("tauRollMs", v);
         changed("tauRollMs", old, v, true);
     }
 
@@ -409,7 +486,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.resetLimitDeg;
             settings.resetLimitDeg = v;
         }
-        putFloat("resetLimitDeg", v);
         changed("resetLimitDeg", old, v, true);
     }
 
@@ -426,7 +502,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.lensFocalLengthMm;
             settings.lensFocalLengthMm = v;
         }
-        putFloat("lensFocalLengthMm", v);
         changed("lensFocalLengthMm", old, v, true);
     }
 
@@ -443,7 +518,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.warpModel;
             settings.warpModel = m;
         }
-        putString("warpModel", m.name());
         changed("warpModel", old, m, true);
     }
 
@@ -460,7 +534,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.integration;
             settings.integration = m;
         }
-        putString("integration", m.name());
         changed("integration", old, m, true);
     }
 
@@ -475,7 +548,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.imuTimeOffsetMs;
             settings.imuTimeOffsetMs = v;
         }
-        putFloat("imuTimeOffsetMs", v);
         changed("imuTimeOffsetMs", old, v, true);
     }
 
@@ -492,7 +564,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.axisPreset;
             settings.axisPreset = p;
         }
-        putString("axisPreset", p.name());
         changed("axisPreset", old, p, true);
     }
 
@@ -509,7 +580,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.offArrayPolicy;
             settings.offArrayPolicy = p;
         }
-        putString("offArrayPolicy", p.name());
         changed("offArrayPolicy", old, p, false);
     }
 
@@ -528,7 +598,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.lateEvents;
             settings.lateEvents = p;
         }
-        putString("lateEvents", p.name());
         changed("lateEvents", old, p, false);
     }
 
@@ -543,7 +612,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.bufferLimitMs;
             settings.bufferLimitMs = v;
         }
-        putFloat("bufferLimitMs", v);
         changed("bufferLimitMs", old, v, false);
     }
 
@@ -558,8 +626,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.calibrationSamples;
             settings.calibrationSamples = v;
         }
-        putInt("calibrationSamples", v);
-        getSupport().firePropertyChange("calibrationSamples", old, v);
+        changed("calibrationSamples", old, v, false);
     }
 
     /** The stored gyro bias per camera axis (x, y, z), deg/s. */
