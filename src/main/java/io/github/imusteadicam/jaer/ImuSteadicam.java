@@ -12,6 +12,8 @@ import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;
 import java.util.Locale;
 import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 import java.util.logging.Level;
 import net.sf.jaer.Description;
@@ -102,6 +104,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** Display only (GUI thread writes, GL thread reads): not part of the stabilizer's settings. */
     private volatile boolean showOverlay;
     private volatile boolean showOverlayText;
+
+    /** Unexpected exceptions caught at the entry points (any thread): counted, shown in the status, logged once. */
+    private final AtomicLong faults = new AtomicLong();
+    private final AtomicBoolean faultLogged = new AtomicBoolean();
+    private volatile String lastFault;
 
     public ImuSteadicam(AEChip chip) {
         super(chip);
@@ -281,22 +288,59 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public ImuPacket processImu(ImuPacket in) {
-        if (in == null || !prepare()) {
-            return in;
+        try {
+            if (in == null || !prepare()) {
+                return in;
+            }
+            engine.addImu(in);
+            afterPacket();
+        } catch (RuntimeException | LinkageError e) {
+            filteringFault("processImu", e);
         }
-        engine.addImu(in);
-        afterPacket();
         return in;
     }
 
+    /**
+     * Stabilizes the packet. Never throws into jAER's chain (which would disable the filter): an
+     * unexpected exception is counted and logged once, and {@code in} goes on as it is. The failure
+     * comes before any event is touched in the cases known (configuration, IMU, calibration); events
+     * already moved when the warp itself fails stay moved.
+     */
     @Override
     public EventPacket<? extends BasicEvent> filterPacket(EventPacket<? extends BasicEvent> in) {
-        if (in == null || !prepare()) {
+        try {
+            if (in == null || !prepare()) {
+                return in;
+            }
+            EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
+            afterPacket();
+            return result;
+        } catch (RuntimeException | LinkageError e) {
+            filteringFault("filterPacket", e);
             return in;
         }
-        EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
-        afterPacket();
-        return result;
+    }
+
+    /** A fault on the filtering thread: the packet engine may be half-way through, so the next packet builds a new one. */
+    private void filteringFault(String where, Throwable e) {
+        fault(where, e);
+        engine = null; // rebuilt with the stored gyro bias; held events (BUFFER) are dropped with it
+        calibrationRunning = false;
+    }
+
+    /** Counts an unexpected exception of an entry point; the first is logged with its cause, all show in the status. */
+    private void fault(String where, Throwable e) {
+        faults.incrementAndGet();
+        lastFault = where + ": " + e;
+        if (faultLogged.compareAndSet(false, true)) {
+            log.log(Level.WARNING, "ImuSteadicam: unexpected " + e + " in " + where + "; the filter carries on (packets "
+                    + "pass unchanged while it recurs) and counts further errors in its status", e);
+        }
+    }
+
+    /** Unexpected exceptions caught so far (for the status and tests). */
+    long faultCount() {
+        return faults.get();
     }
 
     @SuppressWarnings("unchecked")
@@ -312,8 +356,12 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public void initFilter() {
-        maybeAddListeners(chip);
         coreDirty = true;
+        try {
+            maybeAddListeners(chip);
+        } catch (RuntimeException | LinkageError e) {
+            fault("initFilter", e);
+        }
     }
 
     /** jAER's rewind, reposition, timestamp-reset and file-open notifications reset the transform. */
@@ -323,7 +371,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (name == null) {
             return;
         }
-        super.propertyChange(evt);
+        try {
+            super.propertyChange(evt);
+        } catch (RuntimeException | LinkageError e) {
+            fault("propertyChange", e);
+        }
         switch (name) {
             case "rewound", "respositioned", "timestampsReset", "fileopen" -> resetFilter();
             default -> {
@@ -333,16 +385,24 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Override
     public void annotate(GLAutoDrawable drawable) {
-        if (!isAnnotationEnabled() || !showOverlay) {
-            return;
+        try {
+            if (!isAnnotationEnabled() || !showOverlay) {
+                return;
+            }
+            overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY(), showOverlayText);
+        } catch (RuntimeException | LinkageError e) {
+            fault("annotate", e);
         }
-        overlay.draw(drawable, snapshot(), chip.getSizeX(), chip.getSizeY(), showOverlayText);
     }
 
     @Override
     public synchronized void cleanup() {
-        super.cleanup();
-        overlay.dispose();
+        try {
+            super.cleanup();
+            overlay.dispose();
+        } catch (RuntimeException | LinkageError e) {
+            fault("cleanup", e);
+        }
     }
 
     // ---- filtering-thread plumbing ----------------------------------------------------------------
@@ -390,9 +450,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         return true;
     }
 
-    /** jAER's plain AEChip reports 10 um; a zero or negative pitch would make no camera. */
+    /** jAER's plain AEChip reports 10 um; a pitch that is no plausible number (0.1 um to 1 mm) would make no camera. */
     private static double pitchUm(float um) {
-        return um > 0 ? um : 10.0;
+        return um >= 0.1f && um <= 1000f ? um : 10.0;
     }
 
     private void afterPacket() {
@@ -482,7 +542,10 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public String getStatus() {
         PacketStabilizer e = engine;
         // The counts are read from the filtering thread's engine as they are: fine for a status line.
-        return stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        String status = stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        long n = faults.get();
+        return n == 0 ? status : status + String.format(Locale.ROOT, "; %,d internal error%s, packets passed unchanged "
+                + "(last: %s; see the log)", n, n == 1 ? "" : "s", lastFault);
     }
 
     /**
@@ -517,13 +580,29 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         getSupport().firePropertyChange("showOverlayText", old, show);
     }
 
+    /**
+     * After a setter recorded a value: stores it in the preferences under the property's name, marks the
+     * configuration dirty and tells the GUI. Never throws into the GUI (a removed preferences node, a
+     * listener that fails): such an error is counted.
+     */
     private void changed(String prop, Object old, Object now, boolean core) {
         if (core) {
             coreDirty = true;
         } else {
             policyDirty = true;
         }
-        getSupport().firePropertyChange(prop, old, now);
+        try {
+            if (now instanceof Float f) {
+                putFloat(prop, f);
+            } else if (now instanceof Integer i) {
+                putInt(prop, i);
+            } else if (now instanceof Enum<?> en) {
+                putString(prop, en.name());
+            }
+            getSupport().firePropertyChange(prop, old, now);
+        } catch (RuntimeException | LinkageError e) {
+            fault("set " + prop, e);
+        }
     }
 
     private float clamp(String prop, float v) {
@@ -543,7 +622,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.tauPanTiltMs;
             settings.tauPanTiltMs = v;
         }
-        putFloat("tauPanTiltMs", v);
         changed("tauPanTiltMs", old, v, true);
     }
 
@@ -558,7 +636,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.tauRollMs;
             settings.tauRollMs = v;
         }
-        putFloat("tauRollMs", v);
         changed("tauRollMs", old, v, true);
     }
 
@@ -573,7 +650,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.resetLimitDeg;
             settings.resetLimitDeg = v;
         }
-        putFloat("resetLimitDeg", v);
         changed("resetLimitDeg", old, v, true);
     }
 
@@ -590,7 +666,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.lensFocalLengthMm;
             settings.lensFocalLengthMm = v;
         }
-        putFloat("lensFocalLengthMm", v);
         changed("lensFocalLengthMm", old, v, true);
     }
 
@@ -607,7 +682,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.warpModel;
             settings.warpModel = m;
         }
-        putString("warpModel", m.name());
         changed("warpModel", old, m, true);
     }
 
@@ -624,7 +698,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.integration;
             settings.integration = m;
         }
-        putString("integration", m.name());
         changed("integration", old, m, true);
     }
 
@@ -639,7 +712,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.imuTimeOffsetMs;
             settings.imuTimeOffsetMs = v;
         }
-        putFloat("imuTimeOffsetMs", v);
         changed("imuTimeOffsetMs", old, v, true);
     }
 
@@ -656,7 +728,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.axisPreset;
             settings.axisPreset = p;
         }
-        putString("axisPreset", p.name());
         changed("axisPreset", old, p, true);
     }
 
@@ -673,7 +744,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.offArrayPolicy;
             settings.offArrayPolicy = p;
         }
-        putString("offArrayPolicy", p.name());
         changed("offArrayPolicy", old, p, false);
     }
 
@@ -692,7 +762,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.lateEvents;
             settings.lateEvents = p;
         }
-        putString("lateEvents", p.name());
         changed("lateEvents", old, p, false);
     }
 
@@ -707,7 +776,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.bufferLimitMs;
             settings.bufferLimitMs = v;
         }
-        putFloat("bufferLimitMs", v);
         changed("bufferLimitMs", old, v, false);
     }
 
@@ -722,8 +790,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             old = settings.calibrationSamples;
             settings.calibrationSamples = v;
         }
-        putInt("calibrationSamples", v);
-        getSupport().firePropertyChange("calibrationSamples", old, v);
+        changed("calibrationSamples", old, v, false);
     }
 
     /** The stored gyro bias per camera axis (x, y, z), deg/s. */
