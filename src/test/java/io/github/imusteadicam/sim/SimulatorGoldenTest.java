@@ -1,0 +1,77 @@
+package io.github.imusteadicam.sim;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.nio.ByteBuffer;
+import java.security.MessageDigest;
+import java.util.HexFormat;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The simulator's output is bit-identical to the reference runs: every event (time, pixel, polarity,
+ * kind), its ground truth (the doubles' bits) and every IMU sample, digested with SHA-256. The expected
+ * digests and counts were computed with the per-pixel full-frame simulator before the tile culling was
+ * added; any change to an event, a truth value or a sample changes the digest.
+ */
+class SimulatorGoldenTest {
+
+    /** Event count, IMU sample count and the first 16 hex digits of the SHA-256 of the stream. */
+    private static String digest(SyntheticDavis sim) throws Exception {
+        MessageDigest sha = MessageDigest.getInstance("SHA-256");
+        ByteBuffer buf = ByteBuffer.allocate(64);
+        long[] counts = new long[2];
+        sim.stream(c -> {
+            for (int i = 0; i < c.events.size; i++) {
+                buf.clear();
+                buf.putLong(c.events.timestampUs[i]).putInt(c.events.xPx[i]).putInt(c.events.yPx[i])
+                        .put(c.events.polarity[i]).put(c.kind[i])
+                        .putLong(Double.doubleToRawLongBits(c.truthXPx[i]))
+                        .putLong(Double.doubleToRawLongBits(c.truthYPx[i]));
+                sha.update(buf.array(), 0, buf.position());
+            }
+            for (int i = 0; i < c.imu.size; i++) {
+                buf.clear();
+                buf.putLong(c.imu.timestampUs[i]).putDouble(c.imu.gyroXDegPerS[i]).putDouble(c.imu.gyroYDegPerS[i])
+                        .putDouble(c.imu.gyroZDegPerS[i]).putDouble(c.imu.accelXG[i]).putDouble(c.imu.accelYG[i])
+                        .putDouble(c.imu.accelZG[i]).putDouble(c.imu.temperatureC[i]);
+                sha.update(buf.array(), 0, buf.position());
+            }
+            counts[0] += c.events.size;
+            counts[1] += c.imu.size;
+        });
+        return counts[0] + "/" + counts[1] + "/" + HexFormat.of().formatHex(sha.digest()).substring(0, 16);
+    }
+
+    @Test
+    void fig5OnDavis240() throws Exception {
+        assertEquals("94261/300/2c644142741005be", digest(SimulationPresets.paperFig5Shake(1, 300_000)));
+    }
+
+    @Test
+    void fig5OnDavis346WithSupersamplingAndAnOffset() throws Exception {
+        CameraModel cam = CameraModel.davis346();
+        SimulationConfig cfg = SimulationPresets.config(cam, 7, 100_000).supersample(2).t0Us(123_456).build();
+        assertEquals("36481/100/2f68d8306acf7ccf", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5())));
+    }
+
+    @Test
+    void fig4OfficePan() throws Exception {
+        assertEquals("206795/150/46cea5dc29c4a56d", digest(SimulationPresets.paperFig4OfficePan(3, 150_000)));
+    }
+
+    @Test
+    void crossSweptAcrossTheArrayWithoutRefractoryNoiseOrHotPixel() throws Exception {
+        CameraModel cam = CameraModel.davis240();
+        SimulationConfig cfg = SimulationPresets.config(cam, 11, 250_000).refractoryUs(0).noiseRateHzPerPixel(0)
+                .hotPixelPeriodUs(0).contrastThresholdOn(0.15).contrastThresholdOff(0.25).build();
+        assertEquals("50060/250/e2a7ee38c9b8fb45", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam),
+                PanMotion.sweeps(250_000, 60, 5))));
+    }
+
+    @Test
+    void staticCameraGivesOnlyNoiseAndTheHotPixel() throws Exception {
+        CameraModel cam = CameraModel.davis240();
+        SimulationConfig cfg = SimulationPresets.config(cam, 5, 200_000).noiseRateHzPerPixel(2).build();
+        assertEquals("17380/200/323c64742ca1f70c", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), StaticMotion.INSTANCE)));
+    }
+}
