@@ -49,6 +49,25 @@ public final class CrossTexture implements Texture {
         return whiteIntensity + (blackIntensity - whiteIntensity) * black;
     }
 
+    /**
+     * White where the box lies wholly outside both blurred bars (every smoothstep factor that matters is
+     * exactly 0 there, so {@link #intensity} returns white exactly); NaN otherwise.
+     */
+    @Override
+    public double uniformIntensity(double xMinM, double yMinM, double xMaxM, double yMaxM) {
+        double ax = nearestAbs(xMinM, xMaxM);
+        double ay = nearestAbs(yMinM, yMaxM);
+        double reach = edgeWidthM * 0.5 * (1 + 1e-6);
+        boolean offHorizontal = ax > halfLengthM + reach || ay > halfWidthM + reach;
+        boolean offVertical = ax > halfWidthM + reach || ay > halfLengthM + reach;
+        return offHorizontal && offVertical ? whiteIntensity : Double.NaN;
+    }
+
+    /** The smallest |v| over [lo, hi]. */
+    private static double nearestAbs(double lo, double hi) {
+        return lo > 0 ? lo : hi < 0 ? -hi : 0;
+    }
+
     /** Distance in metres from a plane point to the outline of the (sharp) cross. */
     public double distanceToOutlineM(double xM, double yM) {
         double best = Double.POSITIVE_INFINITY;

@@ -19,7 +19,16 @@ public final class OfficeTexture implements Texture {
     /** Raster cells per edge width: fine enough that bilinear sampling does not sharpen the edges. */
     private static final double CELLS_PER_EDGE = 2.5;
 
+    /** Cells per side of a block of {@link #blockValue}. */
+    private static final int BLOCK_SHIFT = 3;
+    private static final int BLOCKS_X = TILE_WIDTH_CELLS >> BLOCK_SHIFT;
+    private static final int BLOCKS_Y = TILE_HEIGHT_CELLS >> BLOCK_SHIFT;
+    /** Boxes wider than this many cells are not tested for uniformity (the answer would be no). */
+    private static final int MAX_UNIFORM_SPAN_CELLS = 256;
+
     private final float[] raster = new float[TILE_WIDTH_CELLS * TILE_HEIGHT_CELLS];
+    /** Per block of 8 x 8 cells: their common value, or NaN when they differ. */
+    private final float[] blockValue = new float[BLOCKS_X * BLOCKS_Y];
     private final double cellM;
     private final double invCellM;
     private final double edgeWidthM;
@@ -36,6 +45,7 @@ public final class OfficeTexture implements Texture {
         this.cellM = edgeWidthM / CELLS_PER_EDGE;
         this.invCellM = 1 / cellM;
         draw(new Random(seed));
+        findUniformBlocks();
     }
 
     /** Width of the periodic tile in metres. */
@@ -64,6 +74,57 @@ public final class OfficeTexture implements Texture {
         double top = raster[row0 + ix] + (raster[row0 + ix1] - raster[row0 + ix]) * tx;
         double bottom = raster[row1 + ix] + (raster[row1 + ix1] - raster[row1 + ix]) * tx;
         return top + (bottom - top) * ty;
+    }
+
+    /**
+     * Bilinear sampling touches cells floor(x / cell) and the next one; where every cell touched is the
+     * same float v, {@link #intensity} returns exactly (double) v. Checked on whole blocks, so it may
+     * miss a uniform box but never calls a varying one uniform.
+     */
+    @Override
+    public double uniformIntensity(double xMinM, double yMinM, double xMaxM, double yMaxM) {
+        double cx0 = Math.floor(xMinM * invCellM);
+        double cy0 = Math.floor(yMinM * invCellM);
+        double cx1 = Math.floor(xMaxM * invCellM) + 1;
+        double cy1 = Math.floor(yMaxM * invCellM) + 1;
+        if (!(cx1 - cx0 < MAX_UNIFORM_SPAN_CELLS && cy1 - cy0 < MAX_UNIFORM_SPAN_CELLS)) {
+            return Double.NaN;
+        }
+        long bx0 = (long) cx0 >> BLOCK_SHIFT;
+        long bx1 = (long) cx1 >> BLOCK_SHIFT;
+        long by0 = (long) cy0 >> BLOCK_SHIFT;
+        long by1 = (long) cy1 >> BLOCK_SHIFT;
+        float v = blockValue[(int) (by0 & (BLOCKS_Y - 1)) * BLOCKS_X + (int) (bx0 & (BLOCKS_X - 1))];
+        if (v != v) {
+            return Double.NaN;
+        }
+        for (long by = by0; by <= by1; by++) {
+            int row = (int) (by & (BLOCKS_Y - 1)) * BLOCKS_X;
+            for (long bx = bx0; bx <= bx1; bx++) {
+                if (blockValue[row + (int) (bx & (BLOCKS_X - 1))] != v) {
+                    return Double.NaN;
+                }
+            }
+        }
+        return v;
+    }
+
+    private void findUniformBlocks() {
+        int side = 1 << BLOCK_SHIFT;
+        for (int by = 0; by < BLOCKS_Y; by++) {
+            for (int bx = 0; bx < BLOCKS_X; bx++) {
+                float v = raster[(by * side) * TILE_WIDTH_CELLS + bx * side];
+                for (int y = by * side; y < (by + 1) * side && v == v; y++) {
+                    for (int x = bx * side; x < (bx + 1) * side; x++) {
+                        if (raster[y * TILE_WIDTH_CELLS + x] != v) {
+                            v = Float.NaN;
+                            break;
+                        }
+                    }
+                }
+                blockValue[by * BLOCKS_X + bx] = v;
+            }
+        }
     }
 
     private void draw(Random rnd) {

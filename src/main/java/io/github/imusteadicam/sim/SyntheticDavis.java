@@ -34,11 +34,18 @@ import java.util.function.Consumer;
  * at {@code maxStepUs}. Steps are whole microseconds and do not depend on the chunking.
  *
  * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection, one
- * texture sample and one log; nothing is allocated per event.
+ * texture sample and one log, except in tiles of 8 x 8 pixels that see one uniform intensity now and at
+ * the last step ({@link Texture#uniformIntensity}, tested on the tile's corner rays, first for blocks of
+ * 4 x 4 tiles): those cannot change, so they are skipped with the same result bit for bit. Nothing is
+ * allocated per event.
  */
 public final class SyntheticDavis {
     /** Thresholds are kept above this so that mismatch cannot make a pixel fire without a change. */
     private static final double MIN_THRESHOLD = 0.01;
+    /** Side of the square pixel tiles that are skipped while the scene they see is uniform. */
+    private static final int TILE_PX = 8;
+    /** Side of a block of tiles, in tiles. */
+    private static final int BLOCK_TILES = 4;
 
     private final SimulationConfig config;
     private final PlanarScene scene;
@@ -101,6 +108,25 @@ public final class SyntheticDavis {
         private final Consumer<SimulatedChunk> consumer;
         private final CameraModel camera = config.camera();
         private final int width = camera.widthPx();
+        private final int height = camera.heightPx();
+        private final int tilesX = (width + TILE_PX - 1) / TILE_PX;
+        private final int tilesY = (height + TILE_PX - 1) / TILE_PX;
+        private final int[] activeTiles = new int[tilesX];
+        private final int blocksX = (tilesX + BLOCK_TILES - 1) / BLOCK_TILES;
+        private final int blocksY = (tilesY + BLOCK_TILES - 1) / BLOCK_TILES;
+        /** Corner bearings of the blocks of tiles tested first: a uniform block makes all its tiles so. */
+        private final double[] blockCornerX;
+        private final double[] blockCornerY;
+        /** Bearings of each tile's four corners, half a pixel beyond its outer pixel centres. */
+        private final double[] tileCornerX;
+        private final double[] tileCornerY;
+        private final double[] tileDirs = new double[12];
+        /** Per tile: the uniform intensity it saw at the last step (NaN: not uniform). */
+        private final double[] tileValue;
+        /** Per tile: it sees the same uniform intensity as at the last step, so its pixels are skipped. */
+        private final boolean[] tileUnchanged;
+        /** Per tile: the latest hold end of its pixels, us after t0 (holds change only when evaluated). */
+        private final double[] tileHoldMaxUs;
         private final int pixels = camera.pixelCount();
         private final int samplesPerPixel = config.supersample() * config.supersample();
         /** Bearings K^-1 (u, v, 1) of every sample point; z is 1. */
@@ -154,6 +180,17 @@ public final class SyntheticDavis {
                     bearingY[i * samplesPerPixel + s] = b[1];
                 }
             }
+            int tiles = tilesX * tilesY;
+            tileCornerX = new double[4 * tiles];
+            tileCornerY = new double[4 * tiles];
+            cornerBearings(TILE_PX, tilesX, tiles, tileCornerX, tileCornerY);
+            blockCornerX = new double[4 * blocksX * blocksY];
+            blockCornerY = new double[4 * blocksX * blocksY];
+            cornerBearings(TILE_PX * BLOCK_TILES, blocksX, blocksX * blocksY, blockCornerX, blockCornerY);
+            tileValue = new double[tiles];
+            java.util.Arrays.fill(tileValue, Double.NaN);
+            tileUnchanged = new boolean[tiles];
+            tileHoldMaxUs = new double[tiles];
             intensityPrev = new double[pixels];
             logPrev = new double[pixels];
             logRef = new double[pixels];
@@ -180,6 +217,22 @@ public final class SyntheticDavis {
             bucket = new int[(int) config.maxStepUs() + 1];
             int imuPerChunk = (int) Math.min(1 << 20, config.chunkDurationUs() * config.imuRateHz() * 1e-6 + 8);
             chunk = new SimulatedChunk(Math.min(config.maxEventsPerChunk(), 1 << 16) + 1024, imuPerChunk);
+        }
+
+        /** Corner bearings of the squares of {@code side} pixels (clipped to the array), half a pixel out. */
+        private void cornerBearings(int side, int perRow, int count, double[] outX, double[] outY) {
+            double[] b = new double[3];
+            for (int t = 0; t < count; t++) {
+                double u0 = (t % perRow) * side - 0.5;
+                double v0 = (t / perRow) * side - 0.5;
+                double u1 = Math.min(width, (t % perRow + 1) * side) - 0.5;
+                double v1 = Math.min(height, (t / perRow + 1) * side) - 0.5;
+                for (int c = 0; c < 4; c++) {
+                    camera.bearing((c & 1) == 0 ? u0 : u1, (c & 2) == 0 ? v0 : v1, b);
+                    outX[4 * t + c] = b[0];
+                    outY[4 * t + c] = b[1];
+                }
+            }
         }
 
         void execute() {
@@ -268,7 +321,55 @@ public final class SyntheticDavis {
             double start = startUs;
             double end = endUs;
             double span = end - start;
-            for (int i = 0; i < pixels; i++) {
+            markUnchangedTiles();
+            int[] active = activeTiles;
+            for (int ty = 0; ty < tilesY; ty++) {
+                int activeCount = 0;
+                for (int tx = 0; tx < tilesX; tx++) {
+                    int tile = ty * tilesX + tx;
+                    if (!tileUnchanged[tile]) {
+                        active[activeCount++] = tx;
+                        tileHoldMaxUs[tile] = Double.NEGATIVE_INFINITY;
+                    } else if (tileHoldMaxUs[tile] > start) {
+                        holdUnchanged(tx, ty, start);
+                    }
+                }
+                if (activeCount == 0) {
+                    continue;
+                }
+                // Row by row, so that the events come in the same pixel order as from a full-frame pass.
+                int rowEnd = Math.min(height, (ty + 1) * TILE_PX);
+                for (int v = ty * TILE_PX; v < rowEnd; v++) {
+                    for (int a = 0; a < activeCount; a++) {
+                        int tx = active[a];
+                        int tile = ty * tilesX + tx;
+                        int from = v * width + tx * TILE_PX;
+                        int to = v * width + Math.min(width, (tx + 1) * TILE_PX);
+                        tileHoldMaxUs[tile] = Math.max(tileHoldMaxUs[tile], advance(from, to, start, end, endUs, span));
+                    }
+                }
+            }
+            while (nextNoiseUs < end) {
+                long ts = (long) Math.floor(nextNoiseUs);
+                int pixel = noiseRandom.nextInt(pixels);
+                boolean on = noiseRandom.nextBoolean();
+                addStepEvent(ts, pixel, on, EventKind.NOISE);
+                nextNoiseUs += exponential();
+            }
+            while (nextHotUs < endUs) {
+                addStepEvent(nextHotUs, hotPixel, true, EventKind.HOT_PIXEL);
+                nextHotUs += config.hotPixelPeriodUs();
+            }
+            appendSorted(startUs, endUs);
+        }
+
+        /**
+         * Advances pixels [firstPixel, endPixel) (one row of one tile) over the step; returns the latest hold end
+         * among them (us after t0).
+         */
+        private double advance(int firstPixel, int endPixel, double start, double end, long endUs, double span) {
+            double holdMax = Double.NEGATIVE_INFINITY;
+            for (int i = firstPixel; i < endPixel; i++) {
                 double l0 = logPrev[i];
                 double intensity = intensity(i);
                 // Flat areas (most of the Fig. 5 paper) give the same intensity again: skip the log.
@@ -278,6 +379,7 @@ public final class SyntheticDavis {
                 double hold = holdEndUs[i];
                 if (hold >= end) {
                     logRef[i] = l1;
+                    holdMax = Math.max(holdMax, hold);
                     continue;
                 }
                 double ref = logRef[i];
@@ -325,19 +427,64 @@ public final class SyntheticDavis {
                 }
                 logRef[i] = ref;
                 holdEndUs[i] = hold;
+                holdMax = Math.max(holdMax, hold);
             }
-            while (nextNoiseUs < end) {
-                long ts = (long) Math.floor(nextNoiseUs);
-                int pixel = noiseRandom.nextInt(pixels);
-                boolean on = noiseRandom.nextBoolean();
-                addStepEvent(ts, pixel, on, EventKind.NOISE);
-                nextNoiseUs += exponential();
+            return holdMax;
+        }
+
+        /**
+         * The step for the pixels of tile (tx, ty), whose intensity is unchanged (the same double as
+         * before): no level crossing; a pixel in reset (hold after {@code start}) gets Lref = L, as
+         * {@link #advance} would set it.
+         */
+        private void holdUnchanged(int tx, int ty, double start) {
+            int rowEnd = Math.min(height, (ty + 1) * TILE_PX);
+            int colEnd = Math.min(width, (tx + 1) * TILE_PX);
+            for (int v = ty * TILE_PX; v < rowEnd; v++) {
+                for (int i = v * width + tx * TILE_PX; i < v * width + colEnd; i++) {
+                    if (holdEndUs[i] > start) {
+                        logRef[i] = logPrev[i];
+                    }
+                }
             }
-            while (nextHotUs < endUs) {
-                addStepEvent(nextHotUs, hotPixel, true, EventKind.HOT_PIXEL);
-                nextHotUs += config.hotPixelPeriodUs();
+        }
+
+        /**
+         * Marks the tiles that see one and the same intensity now as at the last step (the scene says so
+         * for the cone of the tile's rays, half a pixel beyond its outer pixel centres): their pixels
+         * cannot change or emit. A tile is skipped only from its second uniform step on, so its pixels'
+         * stored intensities are that value.
+         */
+        private void markUnchangedTiles() {
+            for (int by = 0; by < blocksY; by++) {
+                for (int bx = 0; bx < blocksX; bx++) {
+                    double blockValue = uniformSeen(blockCornerX, blockCornerY, by * blocksX + bx);
+                    int tyEnd = Math.min(tilesY, (by + 1) * BLOCK_TILES);
+                    int txEnd = Math.min(tilesX, (bx + 1) * BLOCK_TILES);
+                    for (int ty = by * BLOCK_TILES; ty < tyEnd; ty++) {
+                        for (int tx = bx * BLOCK_TILES; tx < txEnd; tx++) {
+                            int t = ty * tilesX + tx;
+                            double value = blockValue == blockValue ? blockValue : uniformSeen(tileCornerX, tileCornerY, t);
+                            tileUnchanged[t] = value == tileValue[t];
+                            tileValue[t] = value;
+                        }
+                    }
+                }
             }
-            appendSorted(startUs, endUs);
+        }
+
+        /** The uniform intensity seen by the rectangle with corner bearings {@code 4 k .. 4 k + 3}, or NaN. */
+        private double uniformSeen(double[] cornerX, double[] cornerY, int k) {
+            double[] r = rotation;
+            double[] dirs = tileDirs;
+            for (int c = 0; c < 4; c++) {
+                double bx = cornerX[4 * k + c];
+                double by = cornerY[4 * k + c];
+                dirs[3 * c] = r[0] * bx + r[1] * by + r[2];
+                dirs[3 * c + 1] = r[3] * bx + r[4] * by + r[5];
+                dirs[3 * c + 2] = r[6] * bx + r[7] * by + r[8];
+            }
+            return scene.uniformIntensityWithin(dirs);
         }
 
         private void addStepEvent(long tsUs, int pixel, boolean on, byte kind) {

@@ -8,4 +8,13 @@ package io.github.imusteadicam.sim;
  */
 public interface Texture {
     double intensity(double xM, double yM);
+
+    /**
+     * The intensity if {@link #intensity} returns that same double at every point of the box
+     * [xMinM, xMaxM] x [yMinM, yMaxM], else NaN. It may answer NaN for a uniform box (it must be cheap
+     * and it must never be wrong); the simulator uses it to skip pixels that cannot change.
+     */
+    default double uniformIntensity(double xMinM, double yMinM, double xMaxM, double yMaxM) {
+        return Double.NaN;
+    }
 }
