@@ -7,8 +7,9 @@ import picocli.CommandLine.Option;
 
 /** The report's own options (images, windows, range), shared by report and demo. */
 public final class ReportOptions {
-    @Option(names = "--window-ms", description = "accumulation window of each image, ms (default: ${DEFAULT-VALUE})", defaultValue = "50")
-    double windowMs;
+    @Option(names = "--window-ms", description = "accumulation window of each image, ms (default: the shortest of "
+            + "50, 100, 200, 300, 500, 1000 ms over which the image moves 5 px)")
+    Double windowMs;
 
     @Option(names = "--at", paramLabel = "SECONDS", description = "centre of the second image, s from the start (default: the middle)")
     Double atS;
@@ -38,7 +39,7 @@ public final class ReportOptions {
     boolean holdBack;
 
     void validate() {
-        if (!(windowMs > 0) || !(metricsWindowMs > 0)) {
+        if (windowMs != null && !(windowMs > 0) || !(metricsWindowMs > 0)) {
             throw new UsageException("--window-ms and --metrics-window-ms must be > 0");
         }
         if (scale < 1 || scale > 10) {
@@ -68,7 +69,7 @@ public final class ReportOptions {
     }
 
     StabilizationReport.Settings settings(String offArrayPolicy) {
-        return new StabilizationReport.Settings(Math.round(windowMs * 1000), atS == null ? null : Math.round(atS * 1e6),
+        return new StabilizationReport.Settings(windowMs == null ? 0 : Math.max(1, Math.round(windowMs * 1000)), atS == null ? null : Math.round(atS * 1e6),
                 Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack);
     }
 }

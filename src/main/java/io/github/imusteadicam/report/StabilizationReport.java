@@ -27,8 +27,9 @@ import java.util.Map;
 import javax.imageio.ImageIO;
 
 /**
- * The report of one stabilized recording: before/after accumulated event images around the fastest
- * motion and around a chosen time, a plot of the gyro rates and the applied transform, and
+ * The report of one stabilized recording: before/after accumulated event images (with a zoom and an
+ * overlay) of the window with the largest sharpness gain, of the fastest motion and of a chosen time,
+ * each long enough for the transform to move the image by a few pixels ({@link WindowChoice}), a plot of the gyro rates and the applied transform, and
  * metrics.json with the sharpness gain per window and overall. Sharpness is measured as
  * {@code SimulatedEvaluation} does: S_G on the un-rounded warp, S on the rounded one, same windows.
  */
@@ -36,7 +37,7 @@ public final class StabilizationReport {
     /**
      * What to draw.
      *
-     * @param imageWindowUs length of the accumulation window of each image
+     * @param imageWindowUs length of the accumulation window of each image; 0 = chosen by {@link WindowChoice}
      * @param atUs centre of the second image, relative to the recording start; null = the middle
      * @param metricsWindowUs window of the sharpness measures (10 ms in docs/metrics.md)
      * @param scale nearest-neighbour upscaling of the images
@@ -77,12 +78,16 @@ public final class StabilizationReport {
 
         long firstEv = r.t[0];
         long lastEv = r.t[n - 1];
-        long win = Math.min(s.imageWindowUs(), Math.max(1, lastEv - firstEv));
-        long fastest = fastestMotionCentreUs(r, win, (firstEv + lastEv) / 2);
+        long asked = s.imageWindowUs() > 0 ? s.imageWindowUs() : WindowChoice.autoWindowUs(r);
+        long win = Math.min(asked, Math.max(1, lastEv - firstEv));
+        long best = WindowChoice.bestGainStartUs(r, win, gs);
+        long fastest = WindowChoice.fastestMotionCentreUs(r, win, (firstEv + lastEv) / 2);
         long at = s.atUs() != null ? r.originUs + s.atUs() : (firstEv + lastEv) / 2;
         List<Image> images = new ArrayList<>();
-        images.add(image(r, s, dir, "fastest", "fastest motion", clampStart(fastest - win / 2, win, firstEv, lastEv), win, gs));
-        images.add(image(r, s, dir, "at", s.atUs() != null ? "--at" : "middle", clampStart(at - win / 2, win, firstEv, lastEv), win, gs));
+        images.add(image(r, s, dir, "best-gain", "Largest sharpness gain", clampStart(best, win, firstEv, lastEv), win, gs));
+        images.add(image(r, s, dir, "fastest", "Fastest motion", clampStart(fastest - win / 2, win, firstEv, lastEv), win, gs));
+        images.add(image(r, s, dir, "at", atTitle(s.atUs() != null, (at - r.originUs) / 1e6),
+                clampStart(at - win / 2, win, firstEv, lastEv), win, gs));
 
         Path plot = dir.resolve("motion.png");
         ImageIO.write(motionPlot(r, images, sourceName), "png", plot.toFile());
@@ -97,39 +102,19 @@ public final class StabilizationReport {
         return Math.max(first, Math.min(start, last - win));
     }
 
-    /** Centre of the image window with the largest mean gyro rate magnitude (moving average over the window). */
-    static long fastestMotionCentreUs(ReportRecording r, long winUs, long fallback) {
-        if (r.imu == 0) {
-            return fallback;
-        }
-        double best = -1;
-        long bestT = fallback;
-        double sum = 0;
-        int lo = 0;
-        for (int i = 0; i < r.imu; i++) {
-            sum += magnitude(r, i);
-            while (r.imuT[i] - r.imuT[lo] > winUs) {
-                sum -= magnitude(r, lo);
-                lo++;
-            }
-            double mean = sum / (i - lo + 1);
-            // only full windows: a few fast samples at the start must not win
-            if (mean > best && r.imuT[i] - r.imuT[0] >= winUs) {
-                best = mean;
-                bestT = (r.imuT[i] + r.imuT[lo]) / 2;
-            }
-        }
-        return bestT;
+    /** The plain title of the image around a chosen time: "At 1.20 s", or the middle. */
+    static String atTitle(boolean asked, double atS) {
+        return asked ? String.format(Locale.ROOT, "At %.2f s", atS)
+                : String.format(Locale.ROOT, "Middle of the recording, at %.2f s", atS);
     }
 
-    private static double magnitude(ReportRecording r, int i) {
-        double x = r.rateDegPerS[0][i];
-        double y = r.rateDegPerS[1][i];
-        double z = r.rateDegPerS[2][i];
-        return Math.sqrt(x * x + y * y + z * z);
+    /** The title line of an image: what, where, window length and S_G gain, in plain words. */
+    static String imageTitle(String what, double fromS, double toS, long winUs, double gain) {
+        return String.format(Locale.ROOT, "%s: %.3f-%.3f s (%.0f ms of events), sharpness gain S_G x%.3f", what, fromS,
+                toS, winUs / 1e3, gain);
     }
 
-    private static Image image(ReportRecording r, Settings s, Path dir, String name, String why, long fromUs, long winUs,
+    private static Image image(ReportRecording r, Settings s, Path dir, String name, String what, long fromUs, long winUs,
             GaussianSharpness gs) throws IOException {
         int w = r.config.camera().widthPx();
         int h = r.config.camera().heightPx();
@@ -138,68 +123,27 @@ public final class StabilizationReport {
         EventImage after = new EventImage(w, h);
         int nb = before.accumulate(r.t, r.rawX, r.rawY, r.polarity, null, r.events, fromUs, toUs);
         int na = after.accumulate(r.t, r.outX, r.outY, r.polarity, r.offArray, r.events, fromUs, toUs);
-        double gain = windowGain(r, gs, fromUs, toUs);
+        int i0 = EventImage.lowerBound(r.t, r.events, fromUs);
+        int i1 = EventImage.lowerBound(r.t, r.events, toUs);
+        int off = 0;
+        for (int i = i0; i < i1; i++) {
+            off += r.offArray[i] != 0 ? 1 : 0;
+        }
+        double gain = WindowChoice.windowGain(r, gs, fromUs, toUs);
         double a = (fromUs - r.originUs) / 1e6;
         double e = (toUs - r.originUs) / 1e6;
-        String caption = String.format(Locale.ROOT, "%s: %.3f-%.3f s (%.0f ms)   S_G gain x%.3f", why, a, e, winUs / 1e3, gain);
-        BufferedImage im = sideBySide(before.render(s.scale(), s.blackBackground()), after.render(s.scale(), s.blackBackground()),
-                String.format(Locale.ROOT, "raw (%,d events)", nb), String.format(Locale.ROOT, "stabilized (%,d events)", na),
-                caption, s.blackBackground());
+        ComparisonImage.Counts counts = ComparisonImage.Counts.of(r, i0, i1);
+        ComparisonImage.Crop crop = ComparisonImage.sharpestCrop(counts);
+        List<String> notes = List.of(ComparisonImage.offArrayNote(off, i1 - i0),
+                ComparisonImage.sensorFixedNote(ComparisonImage.hotPixels(counts)));
+        BufferedImage im = ComparisonImage.compose(imageTitle(what, a, e, winUs, gain),
+                before.render(s.scale(), s.blackBackground()), after.render(s.scale(), s.blackBackground()),
+                String.format(Locale.ROOT, "raw (%,d events)", nb),
+                String.format(Locale.ROOT, "stabilized (%,d events; %,d off the array, not drawn)", na, off),
+                counts, crop, s.scale(), s.blackBackground(), notes);
         Path file = dir.resolve(name + ".png");
         ImageIO.write(im, "png", file.toFile());
         return new Image(name, file, a, e, gain, nb, na);
-    }
-
-    /** S_G gain over one window [from, to): one TimeWindows window over the events inside. */
-    private static double windowGain(ReportRecording r, GaussianSharpness gs, long fromUs, long toUs) {
-        int i0 = EventImage.lowerBound(r.t, r.events, fromUs);
-        int i1 = EventImage.lowerBound(r.t, r.events, toUs);
-        int n = i1 - i0;
-        if (n < 2) {
-            return Double.NaN;
-        }
-        long[] t = java.util.Arrays.copyOfRange(r.t, i0, i1);
-        TimeWindows one = TimeWindows.of(t, n, toUs - fromUs + 1);
-        SharpnessSeries raw = gs.compute(one, java.util.Arrays.copyOfRange(r.rawX, i0, i1), java.util.Arrays.copyOfRange(r.rawY, i0, i1));
-        SharpnessSeries out = gs.compute(one, java.util.Arrays.copyOfRange(r.subX, i0, i1), java.util.Arrays.copyOfRange(r.subY, i0, i1));
-        return SharpnessGain.of(out, raw).mean();
-    }
-
-    private static BufferedImage sideBySide(BufferedImage a, BufferedImage b, String la, String lb, String caption, boolean black) {
-        int gap = 14;
-        int head = 52;
-        int width = a.getWidth() + gap + b.getWidth();
-        BufferedImage im = new BufferedImage(width, head + a.getHeight(), BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = im.createGraphics();
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setColor(new Color(245, 245, 245));
-        g.fillRect(0, 0, width, head + a.getHeight());
-        g.drawImage(a, 0, head, null);
-        g.drawImage(b, a.getWidth() + gap, head, null);
-        g.setColor(new Color(120, 120, 120));
-        g.drawRect(0, head, a.getWidth() - 1, a.getHeight() - 1);
-        g.drawRect(a.getWidth() + gap, head, b.getWidth() - 1, b.getHeight() - 1);
-        g.setColor(Color.BLACK);
-        g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 15));
-        g.drawString(caption, 4, 19);
-        g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14));
-        g.drawString(la, 4, head - 8);
-        g.drawString(lb, a.getWidth() + gap + 4, head - 8);
-        // polarity key, right aligned
-        FontMetrics fm = g.getFontMetrics();
-        String on = "ON";
-        String offs = "OFF";
-        int x = width - 6 - fm.stringWidth(offs);
-        g.drawString(offs, x, 19);
-        g.setColor(EventImage.offColor());
-        g.fillRect(x - 16, 8, 12, 12);
-        x -= 30 + fm.stringWidth(on);
-        g.setColor(Color.BLACK);
-        g.drawString(on, x, 19);
-        g.setColor(EventImage.onColor());
-        g.fillRect(x - 16, 8, 12, 12);
-        g.dispose();
-        return im;
     }
 
     private static BufferedImage motionPlot(ReportRecording r, List<Image> images, String sourceName) {
@@ -218,6 +162,7 @@ public final class StabilizationReport {
             ty[i] = r.tyPx[i];
             roll[i] = r.rollDeg[i];
         }
+        // one colour per camera axis in every panel
         Color cx = new Color(200, 40, 40);
         Color cy = new Color(30, 130, 40);
         Color cz = new Color(40, 70, 200);
@@ -226,13 +171,14 @@ public final class StabilizationReport {
                         new TimeSeriesPlot.Series("x (tilt)", cx, ts, rate[0], m),
                         new TimeSeriesPlot.Series("y (pan)", cy, ts, rate[1], m),
                         new TimeSeriesPlot.Series("z (roll)", cz, ts, rate[2], m))))
-                .panel(new TimeSeriesPlot.Panel("translation (px)", List.of(
-                        new TimeSeriesPlot.Series("x", cx, ts, tx, m),
-                        new TimeSeriesPlot.Series("y", cy, ts, ty, m))))
+                // image x moves with pan and image y with tilt: the same colours as their gyro axes
+                .panel(new TimeSeriesPlot.Panel("translation of the array centre (px)", List.of(
+                        new TimeSeriesPlot.Series("x (from pan)", cy, ts, tx, m),
+                        new TimeSeriesPlot.Series("y (from tilt)", cx, ts, ty, m))))
                 .panel(new TimeSeriesPlot.Panel("roll (deg)", List.of(
-                        new TimeSeriesPlot.Series("roll", cz, ts, roll, m))));
+                        new TimeSeriesPlot.Series("z (roll)", cz, ts, roll, m))));
         for (Image im : images) {
-            p.band(new TimeSeriesPlot.Band(im.fromS(), im.toS(), im.name()));
+            p.band(new TimeSeriesPlot.Band(im.fromS(), im.toS(), im.name().replace('-', ' ')));
         }
         return p.render(1100, 190);
     }
@@ -330,7 +276,7 @@ public final class StabilizationReport {
         m.put("biasDegPerS", c.biasDegPerS());
         m.put("offArrayPolicy", s.offArrayPolicy());
         m.put("holdBack", s.holdBack());
-        m.put("imageWindowMs", s.imageWindowUs() / 1e3);
+        m.put("imageWindowMs", s.imageWindowUs() > 0 ? (Object) (s.imageWindowUs() / 1e3) : "auto");
         return m;
     }
 }
