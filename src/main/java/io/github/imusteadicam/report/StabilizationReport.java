@@ -177,10 +177,33 @@ public final class StabilizationReport {
                         new TimeSeriesPlot.Series("y (from tilt)", cx, ts, ty, m))))
                 .panel(new TimeSeriesPlot.Panel("roll (deg)", List.of(
                         new TimeSeriesPlot.Series("z (roll)", cz, ts, roll, m))));
-        for (Image im : images) {
-            p.band(new TimeSeriesPlot.Band(im.fromS(), im.toS(), im.name().replace('-', ' ')));
+        for (String[] band : bandLabels(images)) {
+            p.band(new TimeSeriesPlot.Band(Double.parseDouble(band[0]), Double.parseDouble(band[1]), band[2]));
         }
         return p.render(1100, 190);
+    }
+
+    /** One band per image window, with the names of windows that overlap it by half joined: {from, to, label}. */
+    static List<String[]> bandLabels(List<Image> images) {
+        List<String[]> bands = new ArrayList<>();
+        List<Image> firsts = new ArrayList<>();
+        for (Image im : images) {
+            String name = im.name().replace('-', ' ');
+            int k = 0;
+            for (; k < firsts.size(); k++) {
+                Image o = firsts.get(k);
+                double overlap = Math.min(o.toS(), im.toS()) - Math.max(o.fromS(), im.fromS());
+                if (overlap > 0.5 * (im.toS() - im.fromS())) {
+                    bands.get(k)[2] += ", " + name;
+                    break;
+                }
+            }
+            if (k == firsts.size()) {
+                firsts.add(im);
+                bands.add(new String[] {Double.toString(im.fromS()), Double.toString(im.toS()), name});
+            }
+        }
+        return bands;
     }
 
     private static Map<String, Object> metricsMap(ReportRecording r, Settings s, QualityReport q, SharpnessGain gain,

@@ -40,7 +40,7 @@ class OtherCommandsTest {
         Path dir = tmp.resolve("rep");
         CliRun r = CliRun.of("report", CliRun.translBoxes().toString(), "-o", dir.toString(), "--at", "1.5", "--window-ms", "40");
         assertEquals(0, r.exitCode(), r.toString());
-        assertEquals(List.of("at.png", "fastest.png", "metrics.json", "motion.png"), CliRun.names(dir));
+        assertEquals(List.of("at.png", "best-gain.png", "fastest.png", "metrics.json", "motion.png"), CliRun.names(dir));
         java.awt.image.BufferedImage im = javax.imageio.ImageIO.read(dir.resolve("fastest.png").toFile());
         assertEquals(2 * 240 * 3 + 14, im.getWidth(), "raw | stabilized, x3");
         String m = Files.readString(dir.resolve("metrics.json"));
