@@ -201,6 +201,12 @@
           <version>${jmh.version}</version>
           <scope>provided</scope>
         </dependency>
+        <dependency>
+          <!-- pure-Java LZ4/ZSTD, measured against lz4-java and zstd-jni by CodecBenchmark -->
+          <groupId>io.airlift</groupId>
+          <artifactId>aircompressor</artifactId>
+          <version>2.0.2</version>
+        </dependency>
       </dependencies>
       <build>
         <plugins>
