@@ -364,8 +364,8 @@ public final class SyntheticDavis {
         }
 
         /**
-         * Advances pixels [firstPixel, endPixel) (one row of one tile) over the step; returns the latest hold end
-         * among them (us after t0).
+         * Advances pixels [firstPixel, endPixel) (one row of one tile) over the step; returns the latest
+         * hold end among them (us after t0).
          */
         private double advance(int firstPixel, int endPixel, double start, double end, long endUs, double span) {
             double holdMax = Double.NEGATIVE_INFINITY;
@@ -453,7 +453,7 @@ public final class SyntheticDavis {
          * Marks the tiles that see one and the same intensity now as at the last step (the scene says so
          * for the cone of the tile's rays, half a pixel beyond its outer pixel centres): their pixels
          * cannot change or emit. A tile is skipped only from its second uniform step on, so its pixels'
-         * stored intensities are that value.
+         * stored intensities were computed from that same value (every sample point sees it).
          */
         private void markUnchangedTiles() {
             for (int by = 0; by < blocksY; by++) {
