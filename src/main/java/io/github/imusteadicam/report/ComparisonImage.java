@@ -22,8 +22,8 @@ final class ComparisonImage {
     static final Color RAW_COLOR = new Color(240, 140, 20);
     static final Color STABILIZED_COLOR = new Color(30, 110, 230);
     private static final Color BOX_COLOR = new Color(60, 60, 200);
-    /** A raw pixel with this many times the mean count of active pixels (and at least 8 events) is hot. */
-    static final double HOT_FACTOR = 10;
+    /** A raw pixel with this many times the count of its busiest neighbour (and at least 8 events) is hot. */
+    static final double HOT_FACTOR = 4;
     static final int HOT_MIN_EVENTS = 8;
 
     /** The counts of one window. */
@@ -121,24 +121,33 @@ final class ComparisonImage {
         return bestCrop;
     }
 
-    /** Raw pixels that fire far more than the others in the window: {x, y, count} of each, busiest first. */
+    /**
+     * Raw pixels that fire far more than each of their eight neighbours in the window (a scene edge
+     * lights its neighbours too, a hot pixel does not): {x, y, count} of each, busiest first.
+     */
     static List<int[]> hotPixels(Counts c) {
-        long sum = 0;
-        int active = 0;
-        for (int v : c.raw) {
-            if (v > 0) {
-                sum += v;
-                active++;
-            }
-        }
+        int w = c.widthPx;
+        int h = c.heightPx;
         List<int[]> hot = new ArrayList<>();
-        if (active == 0) {
-            return hot;
-        }
-        double limit = Math.max(HOT_MIN_EVENTS, HOT_FACTOR * sum / (double) active);
-        for (int i = 0; i < c.raw.length; i++) {
-            if (c.raw[i] >= limit) {
-                hot.add(new int[] {i % c.widthPx, i / c.widthPx, c.raw[i]});
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int v = c.raw[y * w + x];
+                if (v < HOT_MIN_EVENTS) {
+                    continue;
+                }
+                int neighbours = 1;
+                for (int dy = -1; dy <= 1; dy++) {
+                    for (int dx = -1; dx <= 1; dx++) {
+                        int xn = x + dx;
+                        int yn = y + dy;
+                        if ((dx != 0 || dy != 0) && xn >= 0 && yn >= 0 && xn < w && yn < h) {
+                            neighbours = Math.max(neighbours, c.raw[yn * w + xn]);
+                        }
+                    }
+                }
+                if (v >= HOT_FACTOR * neighbours) {
+                    hot.add(new int[] {x, y, v});
+                }
             }
         }
         hot.sort((a, b) -> Integer.compare(b[2], a[2]));

@@ -76,6 +76,9 @@ class ReportWindowTest {
             c.raw[i] = i % 3 == 0 ? 1 : 0;
         }
         c.raw[5 * 20 + 7] = 40;
+        for (int x = 0; x < 20; x++) {
+            c.raw[2 * 20 + x] = 20 + x; // an edge of the scene: busy, but so are its neighbours
+        }
         List<int[]> hot = ComparisonImage.hotPixels(c);
         assertEquals(1, hot.size());
         assertEquals(7, hot.get(0)[0]);
