@@ -163,16 +163,17 @@ final class ComparisonImage {
                 + "and are not drawn (a file cannot hold them).", offArray, events, 100.0 * offArray / events);
     }
 
-    /** The note on sensor-fixed pixels (hot pixels), naming the ones found in this window. */
-    static String sensorFixedNote(List<int[]> hot) {
-        String general = "Anything fixed on the sensor does not move with the scene, so stabilization moves it: "
-                + "a hot pixel becomes a streak or arc along the camera's path. That is correct.";
-        if (hot.isEmpty()) {
-            return general;
+    /** The notes on sensor-fixed pixels: the hot pixels found in this window (if any), then what they become. */
+    static List<String> sensorFixedNotes(List<int[]> hot) {
+        List<String> notes = new ArrayList<>();
+        if (!hot.isEmpty()) {
+            int[] h = hot.get(0);
+            notes.add(String.format(Locale.ROOT, "%d hot pixel%s in this window (busiest at x %d, y %d: %,d events).",
+                    hot.size(), hot.size() == 1 ? "" : "s", h[0], h[1], h[2]));
         }
-        int[] h = hot.get(0);
-        return String.format(Locale.ROOT, "%d hot pixel%s in this window (busiest at x %d, y %d: %,d events). ", hot.size(),
-                hot.size() == 1 ? "" : "s", h[0], h[1], h[2]) + general;
+        notes.add("Anything fixed on the sensor does not move with the scene, so stabilization moves it: "
+                + "a hot pixel becomes a streak or arc along the camera's path. That is correct.");
+        return notes;
     }
 
     /**

@@ -134,8 +134,9 @@ public final class StabilizationReport {
         double e = (toUs - r.originUs) / 1e6;
         ComparisonImage.Counts counts = ComparisonImage.Counts.of(r, i0, i1);
         ComparisonImage.Crop crop = ComparisonImage.sharpestCrop(counts);
-        List<String> notes = List.of(ComparisonImage.offArrayNote(off, i1 - i0),
-                ComparisonImage.sensorFixedNote(ComparisonImage.hotPixels(counts)));
+        List<String> notes = new ArrayList<>();
+        notes.add(ComparisonImage.offArrayNote(off, i1 - i0));
+        notes.addAll(ComparisonImage.sensorFixedNotes(ComparisonImage.hotPixels(counts)));
         BufferedImage im = ComparisonImage.compose(imageTitle(what, a, e, winUs, gain),
                 before.render(s.scale(), s.blackBackground()), after.render(s.scale(), s.blackBackground()),
                 String.format(Locale.ROOT, "raw (%,d events)", nb),

@@ -83,9 +83,11 @@ class ReportWindowTest {
         assertEquals(1, hot.size());
         assertEquals(7, hot.get(0)[0]);
         assertEquals(5, hot.get(0)[1]);
-        String note = ComparisonImage.sensorFixedNote(hot);
-        assertTrue(note.startsWith("1 hot pixel in this window (busiest at x 7, y 5: 40 events)."), note);
-        assertTrue(note.contains("a hot pixel becomes a streak or arc") && note.contains("That is correct."), note);
+        List<String> notes = ComparisonImage.sensorFixedNotes(hot);
+        assertEquals("1 hot pixel in this window (busiest at x 7, y 5: 40 events).", notes.get(0));
+        assertTrue(notes.get(1).contains("a hot pixel becomes a streak or arc") && notes.get(1).contains("That is correct."),
+                notes.get(1));
+        assertEquals(1, ComparisonImage.sensorFixedNotes(List.of()).size(), "the explanation stands alone without hot pixels");
     }
 
     @Test
