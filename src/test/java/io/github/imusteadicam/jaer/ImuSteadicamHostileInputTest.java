@@ -295,7 +295,7 @@ class ImuSteadicamHostileInputTest {
                 for (int a = 0; a < raw.length; a++) {
                     raw[a] = rnd.nextInt(4) == 0 ? (short) rnd.nextInt(1 << 16) : (short) rnd.nextInt(200);
                 }
-                p.nextOutput().copyFrom(IMUSample.fromRawUntracked(nextUs(), raw));
+                p.nextOutput().copyFrom(new IMUSample(nextUs(), raw));
             }
             return p;
         }
@@ -334,7 +334,7 @@ class ImuSteadicamHostileInputTest {
                     for (int a = 0; a < raw.length; a++) {
                         raw[a] = (short) rnd.nextInt(1 << 16);
                     }
-                    IMUSample smp = IMUSample.fromRawUntracked(nextUs(), raw);
+                    IMUSample smp = new IMUSample(nextUs(), raw);
                     e.setImuSample(rnd.nextInt(10) == 0 ? null : smp);
                     e.timestamp = smp.getTimestampUs();
                 } else {
@@ -359,7 +359,7 @@ class ImuSteadicamHostileInputTest {
         for (int i = 0; i < 5; i++) {
             PacketBundle b = new PacketBundle();
             ImuPacket imu = new ImuPacket();
-            imu.nextOutput().copyFrom(IMUSample.fromRawUntracked(1000 * (i + 1), raw));
+            imu.nextOutput().copyFrom(new IMUSample(1000 * (i + 1), raw));
             b.add(imu);
             chain.filterBundle(b); // threw IllegalArgumentException "gyro bias must be finite"; the chain disabled the filter
             assertTrue(f.isFilterEnabled(), "the chain disabled the filter after packet " + i);
