@@ -489,7 +489,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         double[] h = new double[9];
         stab.currentTransform(h);
         String cal = stab.isCalibrating()
-                ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)", 100 * stab.calibrationProgress())
+                ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)%s", 100 * stab.calibrationProgress(),
+                        stab.imuCheck().unusable() == 0 ? ""
+                                : String.format(Locale.ROOT, "; %,d unusable gyro samples skipped", stab.imuCheck().unusable()))
                 : calibrationText;
         overlayInputs = new OverlayInputs(h, engineSizeX, engineSizeY,
                 stabilizing ? "IMU Steadicam: stabilizing" : "IMU Steadicam: " + text, cal, stabilizing);

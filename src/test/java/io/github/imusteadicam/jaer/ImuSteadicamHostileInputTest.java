@@ -365,8 +365,9 @@ class ImuSteadicamHostileInputTest {
             assertTrue(f.isFilterEnabled(), "the chain disabled the filter after packet " + i);
         }
         assertEquals(0, f.faultCount(), f.getStatus());
+        // the IMU sanity policy skips the non-finite samples before the calibration sees them, and says so
         String calibrationLine = f.snapshot().lines()[1];
-        assertTrue(calibrationLine.contains("not finite"), calibrationLine);
+        assertTrue(calibrationLine.contains("5 unusable gyro samples skipped"), calibrationLine);
         assertEquals(0f, f.getGyroBiasDegPerS()[0], "the stored bias is untouched");
     }
 
