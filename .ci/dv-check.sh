@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Interoperability check against iniVation's reference library: our writer's AEDAT-4 files must read
 # back in dv-processing 2.0.4 (Python bindings) exactly as in our reader. Needs python3 with venv, JDK 17,
-# Maven, and ../shared/data beside the project. Fails on any difference.
+# Maven. Recordings come from src/test/resources/data and ../shared/data (see TestData); one that is missing
+# is skipped with a line, unless CI=true or STEADICAM_REQUIRE_DATA=true. Fails on any difference.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,7 +16,7 @@ fi
 "$VENV/bin/pip" install --quiet --disable-pip-version-check "dv-processing==2.0.4"
 
 mvn -q -B test-compile dependency:build-classpath -Dmdep.outputFile="$OUT/classpath.txt" -Dmdep.includeScope=test
-java -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
+java -Dsteadicam.requireData="${STEADICAM_REQUIRE_DATA:-${CI:-false}}" -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
     io.github.imusteadicam.io.Aedat4InteropExport "$OUT"
 
 "$VENV/bin/python" tools/check_dv_processing.py "$OUT"/*.json

@@ -27,13 +27,14 @@ import org.junit.jupiter.api.Test;
  * a contrast test prefers about 315 px (5.83 mm at 18.5 um).
  */
 class ImuSteadicamFilePlaybackIT {
-    static final File FILE = new File(System.getProperty("steadicam.it.aedat",
-            "/work/shared/data/davis240c-translBoxes/IMU_translBoxes.aedat"));
+    static File FILE;
     static DAVIS240C chip;
 
     @BeforeAll
     static void setUp() {
-        assertTrue(FILE.isFile(), "test recording not found (see ../shared/data/README.md): " + FILE);
+        String given = System.getProperty("steadicam.it.aedat");
+        FILE = given != null ? new File(given) : io.github.imusteadicam.TestData.file(io.github.imusteadicam.TestData.TRANSL_BOXES).toFile();
+        assertTrue(FILE.isFile(), "test recording not found (steadicam.it.aedat): " + FILE);
         chip = new DAVIS240C();
     }
 

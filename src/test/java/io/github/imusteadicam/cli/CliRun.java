@@ -1,7 +1,6 @@
 package io.github.imusteadicam.cli;
 
-import static org.junit.jupiter.api.Assertions.fail;
-
+import io.github.imusteadicam.TestData;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -9,7 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.stream.Stream;
 
-/** Runs the real command line with captured output, and finds the shared recordings. */
+/** Runs the real command line with captured output. */
 record CliRun(int exitCode, String out, String err) {
 
     static CliRun of(String... args) {
@@ -27,17 +26,9 @@ record CliRun(int exitCode, String out, String err) {
         return "exit " + exitCode + "\n--- out\n" + out + "--- err\n" + err;
     }
 
-    /** A recording of ../shared/data; fails (does not skip) when it is missing. */
-    static Path shared(String relative) {
-        Path p = Path.of(System.getProperty("user.dir")).resolve("../shared/data").resolve(relative).normalize();
-        if (!Files.isRegularFile(p)) {
-            fail("test data missing: " + p + " (the shared/ data folder must sit beside the project checkout)");
-        }
-        return p;
-    }
-
+    /** The real DAVIS240C recording (see {@link TestData}: skips or fails when it is missing). */
     static Path translBoxes() {
-        return shared("davis240c-translBoxes/IMU_translBoxes.aedat");
+        return TestData.file(TestData.TRANSL_BOXES);
     }
 
     /** Names of the files in {@code dir} (hidden temporaries included). */

@@ -2,6 +2,7 @@ package io.github.imusteadicam.eval;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.imusteadicam.TestData;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
@@ -25,13 +26,10 @@ import org.junit.jupiter.api.Test;
  * (Gaussian-splat sharpness of 30 ms windows) more than warping with the preset's axis signs flipped.
  */
 class AxisConventionOnRealDataTest {
-    static final Path DATA = Path.of(System.getProperty("user.dir")).resolve("../shared/data").normalize();
-
     record Loaded(RecordingInfo info, EventBatch events, ImuBatch imu) {}
 
     static Loaded load(String file) throws IOException {
-        Path p = DATA.resolve(file);
-        assertTrue(Files.isRegularFile(p), "missing shared recording " + p + " (tests read ../shared/data in place)");
+        Path p = TestData.file(file);
         EventBatch ev = new EventBatch(1 << 18);
         ImuBatch imu = new ImuBatch(1 << 13);
         try (RecordingReader r = RecordingFiles.open(p)) {

@@ -18,19 +18,28 @@ public final class Aedat4InteropExport {
 
     public static void main(String[] args) throws Exception {
         Path outDir = Path.of(args.length > 0 ? args[0] : "target/dv-check");
-        Path data = Path.of(System.getProperty("user.dir")).resolve("../shared/data").normalize();
         Files.createDirectories(outDir);
-        copy(data.resolve(Aedat4SharedData.AESTREAM), outDir, "aestream-lz4", Aedat4Compression.LZ4);
-        copy(data.resolve(Aedat4SharedData.AEDAT_PYPI), outDir, "aedat-pypi-zstd", Aedat4Compression.ZSTD);
-        copy(data.resolve(Aedat4SharedData.TONIC), outDir, "tonic-lz4-high", Aedat4Compression.LZ4_HIGH);
+        copy(Aedat4SharedData.AESTREAM, outDir, "aestream-lz4", Aedat4Compression.LZ4);
+        copy(Aedat4SharedData.AEDAT_PYPI, outDir, "aedat-pypi-zstd", Aedat4Compression.ZSTD);
+        copy(Aedat4SharedData.TONIC, outDir, "tonic-lz4-high", Aedat4Compression.LZ4_HIGH);
         synthetic(outDir, "synthetic-lz4");
     }
 
-    /** Re-writes a shared recording; dv-processing must read the same as from the original, frames included. */
-    private static void copy(Path src, Path outDir, String name, Aedat4Compression c) throws Exception {
-        if (!Files.isRegularFile(src)) {
-            throw new IOException("shared recording missing: " + src);
+    /**
+     * Re-writes a recording; dv-processing must read the same as from the original, frames included. A
+     * recording found nowhere is skipped with a line, or fails when the data is required (CI).
+     */
+    private static void copy(String relative, Path outDir, String name, Aedat4Compression c) throws Exception {
+        java.util.Optional<Path> found = io.github.imusteadicam.TestData.find(relative);
+        if (found.isEmpty()) {
+            String line = relative + " is missing (" + io.github.imusteadicam.TestData.origin(relative) + ")";
+            if (io.github.imusteadicam.TestData.required()) {
+                throw new IOException("test data required (CI=true or -Dsteadicam.requireData): " + line);
+            }
+            System.out.println("[skip] " + name + ": " + line);
+            return;
         }
+        Path src = found.get();
         Path out = outDir.resolve(name + ".aedat4");
         Aedat4RoundTripTest.copy(src, out, new Aedat4Writer.Options().compression(c));
         export(out, outDir, name, src);

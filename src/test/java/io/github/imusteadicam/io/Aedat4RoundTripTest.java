@@ -12,18 +12,22 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.EnumSource;
 
 /** read -> write (LZ4, ZSTD ...) -> read gives back exactly what was read, and a valid file table. */
 class Aedat4RoundTripTest {
     @TempDir
     Path tmp;
 
+    static java.util.stream.Stream<org.junit.jupiter.params.provider.Arguments> recordingsAndCompressions() {
+        return java.util.Arrays.stream(Aedat4Compression.values()).flatMap(c -> java.util.stream.Stream.of(
+                Aedat4SharedData.AESTREAM, Aedat4SharedData.AEDAT_PYPI, Aedat4SharedData.TONIC, Aedat4SharedData.DV_FIXTURE)
+                .map(name -> org.junit.jupiter.params.provider.Arguments.of(c, name)));
+    }
+
     @ParameterizedTest
-    @EnumSource(Aedat4Compression.class)
-    void sharedRecordingsSurviveARoundTrip(Aedat4Compression compression) throws Exception {
-        for (String name : new String[] {Aedat4SharedData.AESTREAM, Aedat4SharedData.AEDAT_PYPI,
-            Aedat4SharedData.TONIC, Aedat4SharedData.DV_FIXTURE}) {
+    @org.junit.jupiter.params.provider.MethodSource("recordingsAndCompressions")
+    void sharedRecordingsSurviveARoundTrip(Aedat4Compression compression, String name) throws Exception {
+        {
             Path src = Aedat4SharedData.file(name);
             Path out = tmp.resolve(compression + "-" + src.getFileName());
             long skipped = copy(src, out, new Aedat4Writer.Options().compression(compression).eventsPerPacket(5000));

@@ -1,25 +1,18 @@
 package io.github.imusteadicam.io;
 
-import static org.junit.jupiter.api.Assertions.fail;
-
-import java.nio.file.Files;
+import io.github.imusteadicam.TestData;
 import java.nio.file.Path;
 
-/** The read-only recordings in ../shared/data beside the project; a missing file fails the test. */
+/** The AEDAT-4 recordings the io tests read (found by {@link TestData}). */
 final class Aedat4SharedData {
-    static final String AESTREAM = "davis346-aestream/davis.aedat4";
-    static final String AEDAT_PYPI = "davis346-aedat-pypi/test_data.aedat4";
-    static final String TONIC = "dvxplorer-tonic/sample.aedat4";
-    static final String DV_FIXTURE = "dv-processing-fixtures/events_imu_fixture.aedat4";
+    static final String AESTREAM = TestData.AESTREAM;
+    static final String AEDAT_PYPI = TestData.AEDAT_PYPI;
+    static final String TONIC = TestData.TONIC;
+    static final String DV_FIXTURE = TestData.DV_FIXTURE;
 
     private Aedat4SharedData() {}
 
     static Path file(String relative) {
-        Path p = Path.of(System.getProperty("user.dir")).resolve("../shared/data").resolve(relative).normalize();
-        if (!Files.isRegularFile(p)) {
-            fail("shared test recording missing: " + p + " (expected the shared/ folder beside the project"
-                    + " checkout, see shared/data/README.md); this test does not skip");
-        }
-        return p;
+        return TestData.file(relative);
     }
 }

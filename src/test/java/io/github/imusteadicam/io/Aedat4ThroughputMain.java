@@ -17,8 +17,8 @@ public final class Aedat4ThroughputMain {
         Path dir = Path.of("target/throughput");
         Files.createDirectories(dir);
         Path big = dir.resolve("tiled-lz4.aedat4");
-        Aedat4Content src = Aedat4Content.read(Path.of(System.getProperty("user.dir"))
-                .resolve("../shared/data").resolve(Aedat4SharedData.AESTREAM).normalize());
+        Aedat4Content src = Aedat4Content.read(io.github.imusteadicam.TestData.find(Aedat4SharedData.AESTREAM)
+                .orElseThrow(() -> new java.io.IOException("missing " + Aedat4SharedData.AESTREAM)));
         long span = src.events.timestampUs[src.events.size - 1] - src.events.timestampUs[0] + 1;
         RecordingInfo info = new RecordingInfo("AEDAT-4.0", src.info.sensor(), 346, 260, true, AxisMapping.DV_AEDAT4, 0, 0,
                 src.info.headerText());

@@ -1,7 +1,6 @@
 package io.github.imusteadicam.io;
 
-import static org.junit.jupiter.api.Assertions.fail;
-
+import io.github.imusteadicam.TestData;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -20,14 +19,9 @@ final class TestFiles {
             + "#                <entry key=\"ImuGyroScale\" value=\"GyroFullScaleDegPerSec1000\"/>\r\n"
             + "#                <entry key=\"ImuAccelScale\" value=\"ImuAccelScaleG8\"/>\r\n";
 
-    /** The real DAVIS240C recording beside the project; fails (does not skip) when it is missing. */
+    /** The real DAVIS240C recording (see {@link TestData}: skips or fails when it is missing). */
     static Path translBoxes() {
-        Path p = Path.of(System.getProperty("user.dir")).resolve("../shared/data/davis240c-translBoxes/IMU_translBoxes.aedat")
-                .normalize();
-        if (!Files.isRegularFile(p)) {
-            fail("test data missing: " + p + " (the shared/ data folder must sit beside the project checkout)");
-        }
-        return p;
+        return TestData.file(TestData.TRANSL_BOXES);
     }
 
     /** Builds an AEDAT-2 file: the header text, then (address, timestamp) pairs, then {@code tail} raw bytes. */

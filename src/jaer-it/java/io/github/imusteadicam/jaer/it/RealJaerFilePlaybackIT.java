@@ -24,7 +24,7 @@ import org.junit.jupiter.api.Test;
  * jAER delivers fewer, by its known bugs: the last partial time slice is dropped at end of file
  * (AEFileInputStream throws EOFException and loses the events read so far), and an IMU sample split across
  * two raw packets is lost together with the DVS events after it.
- * The file: system property steadicam.it.aedat, default /work/shared/data/davis240c-translBoxes/IMU_translBoxes.aedat.
+ * The file: system property steadicam.it.aedat, default the translBoxes recording found by TestData.
  */
 class RealJaerFilePlaybackIT {
 
@@ -35,8 +35,8 @@ class RealJaerFilePlaybackIT {
 
     @BeforeAll
     static void setUp() {
-        file = new File(System.getProperty("steadicam.it.aedat",
-                "/work/shared/data/davis240c-translBoxes/IMU_translBoxes.aedat"));
+        String given = System.getProperty("steadicam.it.aedat");
+        file = given != null ? new File(given) : io.github.imusteadicam.TestData.file(io.github.imusteadicam.TestData.TRANSL_BOXES).toFile();
         assumeTrue(file.isFile(), "test recording not found: " + file);
         chip = new DAVIS240C();
     }
