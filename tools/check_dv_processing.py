@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Reads an AEDAT-4 file with dv-processing (dv.io.MonoCameraRecording) and compares every event, IMU
 sample and trigger with what our Java reader wrote next to it (see Aedat4InteropExport). Frames are
-compared with dv-processing's reading of the reference (original) file when the JSON names one.
+compared with dv-processing's reading of the reference (original) file when the JSON names one. The
+provenance entries (steadicam.* attributes) must be in the file's stream description.
 
 usage: check_dv_processing.py EXPECTED.json [EXPECTED.json ...]    exit status 1 on any difference
 """
@@ -99,9 +100,24 @@ def check(expected_path):
                 problems.append(f"frames: frame {i} differs from the reference (t {a.timestamp} vs {b.timestamp})")
                 break
 
+    # provenance: each entry our reader found must be a string attribute of the IOHeader's stream description
+    # (raw header bytes), and the writer must have put some there
+    prov = exp.get("provenance", {})
+    if "provenance" in exp and not prov:
+        problems.append("provenance: our reader found no steadicam.* entries in the header")
+    if prov:
+        with open(exp["aedat"], "rb") as f:
+            head = f.read(14 + 4)
+            n = int.from_bytes(head[14:18], "little")
+            header = f.read(n).decode("utf-8", errors="replace")
+        for key, value in prov.items():
+            esc = value.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace('"', "&quot;")
+            if f'<attr key="steadicam.{key}" type="string">{esc}</attr>' not in header:
+                problems.append(f"provenance: steadicam.{key} = {value!r} not in the stream description")
+
     label = exp["aedat"]
     summary = (f"{len(ev)} events, {len(imus)} IMU, {len(trig)} triggers, {len(frames)} frames, "
-               f"camera {name} {res[0]}x{res[1]}")
+               f"camera {name} {res[0]}x{res[1]}, {len(prov)} provenance entries")
     if problems:
         print(f"FAIL {label}: {summary}")
         for p in problems:

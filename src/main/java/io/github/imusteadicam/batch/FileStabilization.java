@@ -5,6 +5,7 @@ import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingInfo;
@@ -36,6 +37,8 @@ public final class FileStabilization {
      * @param passThroughWithoutImu copy the events unchanged when the recording has no IMU samples
      * @param holdBack keep events newer than the newest IMU sample until the next chunk (see {@link ChunkStabilizer})
      * @param progressBytes told the reader's byte position after each chunk, or null
+     * @param provenance what made the output, written into its header; null for none
+     * @param cropUs {from, to} in us after the first record (either may be null), or null for all
      */
     public record Settings(
             String outputFormat,
@@ -43,7 +46,15 @@ public final class FileStabilization {
             long[] calibrationSegmentUs,
             boolean passThroughWithoutImu,
             boolean holdBack,
-            LongConsumer progressBytes) {}
+            LongConsumer progressBytes,
+            RunProvenance provenance,
+            Long[] cropUs) {
+
+        public Settings(String outputFormat, Function<RecordingInfo, StabilizerConfig> configFor, long[] calibrationSegmentUs,
+                boolean passThroughWithoutImu, boolean holdBack, LongConsumer progressBytes) {
+            this(outputFormat, configFor, calibrationSegmentUs, passThroughWithoutImu, holdBack, progressBytes, null, null);
+        }
+    }
 
     private FileStabilization() {}
 
@@ -116,6 +127,7 @@ public final class FileStabilization {
         // pan that moves a quarter of the events off the array): it only counts them.
         Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
+        TimeCrop crop = s.cropUs() == null ? null : new TimeCrop(s.cropUs()[0], s.cropUs()[1]);
         feeder.setFlagOffArray(false);
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
@@ -125,7 +137,8 @@ public final class FileStabilization {
         long passThrough = 0;
         long skipped;
         try (RecordingReader r = RecordingFiles.open(in)) {
-            RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat);
+            Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config);
+            RecordingWriter w = RecordingFiles.create(temp, r.info(), outFormat, made);
             try {
                 while (true) {
                     long t0 = System.nanoTime();
@@ -135,16 +148,23 @@ public final class FileStabilization {
                     if (!more) {
                         break;
                     }
+                    if (crop != null) {
+                        crop.see(chunk);
+                    }
+                    boolean last = crop != null && crop.pastEnd(chunk);
                     feeder.process(chunk);
                     long t2 = System.nanoTime();
                     warpNs += t2 - t1;
-                    passThrough += writeAll(feeder, w, timing);
+                    passThrough += writeAll(feeder, w, timing, crop, config);
                     if (s.progressBytes() != null) {
                         s.progressBytes().accept(r.position());
                     }
+                    if (last) {
+                        break;
+                    }
                 }
                 feeder.flush();
-                passThrough += writeAll(feeder, w, timing);
+                passThrough += writeAll(feeder, w, timing, crop, config);
             } finally {
                 long t = System.nanoTime();
                 w.close();
@@ -166,12 +186,18 @@ public final class FileStabilization {
         if (skipped > 0) {
             notes.add(skipped + " pass-through record(s) of " + inFormat + " cannot be written as " + outFormat + " and were left out");
         }
-        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, copy(st), passThrough - skipped, skipped,
+        io.github.imusteadicam.core.StabilizerStats stats = copy(st);
+        if (crop != null) {
+            stats.eventsOut = crop.eventsKept();
+            notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
+        }
+        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
                 readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
     }
 
     /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
-    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing) throws IOException {
+    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, TimeCrop crop,
+            StabilizerConfig config) throws IOException {
         int passThrough = 0;
         while (true) {
             long t0 = System.nanoTime();
@@ -180,6 +206,9 @@ public final class FileStabilization {
             timing[0] += t1 - t0;
             if (done == null) {
                 return passThrough;
+            }
+            if (crop != null) {
+                crop.apply(done, config.camera().widthPx(), config.camera().heightPx());
             }
             passThrough += done.passThrough.size();
             w.write(done);

@@ -37,7 +37,8 @@ public final class DemoCommand implements Callable<Integer> {
     double tauMs;
 
     @Option(names = "--out", paramLabel = "DIR", description = "folder for the report of the simulated recording "
-            + "(default: a new temporary folder)")
+            + "(default: ${DEFAULT-VALUE} in the current folder, its report files replaced on each run)",
+            defaultValue = "steadicam-demo-report")
     java.nio.file.Path reportDir;
 
     @Option(names = "--no-report", description = "only print the table")
@@ -91,7 +92,7 @@ public final class DemoCommand implements Callable<Integer> {
         if (reportDir != null && java.nio.file.Files.exists(reportDir) && !java.nio.file.Files.isDirectory(reportDir)) {
             throw new UsageException("--out " + reportDir + " is a file");
         }
-        java.nio.file.Path dir = reportDir != null ? reportDir : java.nio.file.Files.createTempDirectory("steadicam-demo-");
+        java.nio.file.Path dir = reportDir;
         io.github.imusteadicam.report.ReportRecording r;
         try (io.github.imusteadicam.batch.SimulatedRecordingReader reader =
                 new io.github.imusteadicam.batch.SimulatedRecordingReader(rec, "simulated DAVIS240 (Fig. 5)")) {

@@ -4,11 +4,14 @@ import io.github.imusteadicam.batch.AxisStatistics;
 import io.github.imusteadicam.batch.RecordingSurvey;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.GyroCalibrator;
+import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.report.Json;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
@@ -72,6 +75,9 @@ public final class InfoCommand implements Callable<Integer> {
         for (Map.Entry<String, Long> e : s.passThroughByKind.entrySet()) {
             b.append(String.format(Locale.ROOT, "other       %,d %s record(s)%n", e.getValue(), e.getKey()));
         }
+        for (Map.Entry<String, String> e : Provenance.find(s.info.headerText())) {
+            b.append(String.format(Locale.ROOT, "made by     %s: %s%n", e.getKey(), e.getValue()));
+        }
         if (s.imuSamples > 0) {
             b.append(String.format(Locale.ROOT, "gyro, deg/s %12s %9s %9s %9s%n", "mean", "std", "min", "max"));
             for (int a = 0; a < 3; a++) {
@@ -132,6 +138,14 @@ public final class InfoCommand implements Callable<Integer> {
         m.put("imuSamples", s.imuSamples);
         m.put("droppedIncompleteImuSamples", s.droppedImuSamples);
         m.put("passThroughByKind", new LinkedHashMap<>(s.passThroughByKind));
+        List<Map<String, Object>> made = new ArrayList<>();
+        for (Map.Entry<String, String> e : Provenance.find(s.info.headerText())) {
+            Map<String, Object> kv = new LinkedHashMap<>();
+            kv.put("key", e.getKey());
+            kv.put("value", e.getValue());
+            made.add(kv);
+        }
+        m.put("provenance", made);
         m.put("imuMedianIntervalUs", s.medianImuDtUs());
         m.put("imuRateHz", 1e6 / s.medianImuDtUs());
         m.put("gyroSourceAxesDegPerS", axes(s.gyroSource));

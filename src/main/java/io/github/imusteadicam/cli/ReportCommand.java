@@ -31,6 +31,9 @@ public final class ReportCommand implements Callable<Integer> {
     @Option(names = {"-o", "--output"}, required = true, paramLabel = "DIR", description = "folder for the report (created)")
     Path dir;
 
+    @Option(names = "--force", description = "write into an existing, non-empty folder, replacing its report files")
+    boolean force;
+
     @Mixin
     ReportOptions report;
 
@@ -52,7 +55,7 @@ public final class ReportCommand implements Callable<Integer> {
             throw new UsageException("give either --bias or --calibrate-from, not both");
         }
         report.validate();
-        ReportOptions.checkFolder(dir);
+        ReportOptions.checkFolder(dir, force);
         long[] segment = stabilizer.calibrationSegmentUs();
         StabilizerConfig config;
         ReportRecording rec;

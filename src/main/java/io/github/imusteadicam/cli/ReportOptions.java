@@ -52,11 +52,35 @@ public final class ReportOptions {
         }
     }
 
-    /** The report folder must be a folder or creatable. */
-    static void checkFolder(Path dir) {
+    private static final java.util.regex.Pattern IMAGE_NAME = java.util.regex.Pattern.compile(
+            "(?i).*\\.(png|jpe?g|gif|bmp|svg|pdf|tiff?|webp|json)$");
+
+    /**
+     * The report folder: not a file, not named like an image or a file (rep.png), and an existing folder
+     * that is not empty only with {@code force} (its report files are then replaced).
+     */
+    static void checkFolder(Path dir, boolean force) throws java.io.IOException {
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new UsageException("report folder " + dir + " is a file");
         }
+        Path name = dir.getFileName();
+        if (name != null && IMAGE_NAME.matcher(name.toString()).matches()) {
+            throw new UsageException("-o names the report's folder, which holds several images and metrics.json; '"
+                    + name + "' looks like a file name (give a folder, e.g. -o " + stem(name.toString()) + "-report)");
+        }
+        if (Files.isDirectory(dir) && !force) {
+            try (java.util.stream.Stream<Path> s = Files.list(dir)) {
+                if (s.findAny().isPresent()) {
+                    throw new UsageException("report folder exists and is not empty: " + dir + " (give --force to replace "
+                            + "its report files)");
+                }
+            }
+        }
+    }
+
+    private static String stem(String n) {
+        int dot = n.lastIndexOf('.');
+        return dot > 0 ? n.substring(0, dot) : n;
     }
 
     long fromUs() {

@@ -63,6 +63,16 @@ public final class StabilizeCommand implements Callable<Integer> {
                     + "rather than extrapolated (default: on)")
     boolean holdBack;
 
+    @Option(names = "--from", paramLabel = "SECONDS", description = "write only from this time on, s after the first record "
+            + "(the stabilizer still starts at the beginning)")
+    Double fromS;
+
+    @Option(names = "--to", paramLabel = "SECONDS", description = "write only up to this time, s after the first record")
+    Double toS;
+
+    @Option(names = "--json", description = "print a JSON summary on stdout instead of text (no progress bar unless --progress)")
+    boolean json;
+
     @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
     boolean progress;
 
@@ -91,6 +101,10 @@ public final class StabilizeCommand implements Callable<Integer> {
         if (stabilizer.calibrateFrom != null && stabilizer.biasDegPerS != null) {
             throw new UsageException("give either --bias or --calibrate-from, not both");
         }
+        if (fromS != null && fromS < 0 || toS != null && !(toS > 0) || fromS != null && toS != null && toS <= fromS) {
+            throw new UsageException("--from/--to want 0 <= FROM < TO seconds after the first record, got "
+                    + fromS + " / " + toS);
+        }
         long[] segment = stabilizer.calibrationSegmentUs();
         stabilizer.toConfig(240, 180, 18.5, io.github.imusteadicam.core.imu.AxisMapping.IDENTITY); // bad values fail here, before any output
         List<Path> outputs = OutputPlan.plan(inputs, output, suffix, format, force);
@@ -99,8 +113,10 @@ public final class StabilizeCommand implements Callable<Integer> {
         for (int i = 0; i < sizes.length; i++) {
             sizes[i] = Files.size(inputs.get(i));
         }
-        boolean showBar = !quiet && (progress || System.console() != null);
+        boolean showBar = !quiet && (progress || !json && System.console() != null);
+        JsonSummary summaryJson = new JsonSummary("stabilize");
         Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
+        io.github.imusteadicam.batch.RunProvenance provenance = stabilizer.provenance(spec);
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
         long start = System.nanoTime();
@@ -110,7 +126,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
                 FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
-                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes));
+                        passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), provenance, cropUs());
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
             for (int i = 0; i < futures.size(); i++) {
@@ -124,6 +140,7 @@ public final class StabilizeCommand implements Callable<Integer> {
                     String in = inputs.get(i).toString();
                     // most messages already start with the file name
                     err.println("steadicam stabilize: " + (msg.startsWith(in) ? msg : in + ": " + msg) + " (no output written)");
+                    summaryJson.failure(in, msg);
                     if (spec.commandLine().getParseResult().originalArgs().contains("--debug") || !ErrorHandling.isExpected(c)) {
                         c.printStackTrace(err);
                     }
@@ -133,11 +150,17 @@ public final class StabilizeCommand implements Callable<Integer> {
             pool.shutdownNow();
         }
         long totalNs = System.nanoTime() - start;
-        if (!quiet) {
+        if (json) {
+            done.forEach(s -> summaryJson.result(JsonSummary.of(s)));
+            summaryJson.put("total", JsonSummary.stats(sum(done))).put("wallS", totalNs / 1e9).print(out);
+        } else if (!quiet) {
             for (StabilizationSummary s : done) {
                 out.print(SummaryText.of(s, stats));
             }
-            out.print(SummaryText.total(done, failures, totalNs));
+            if (inputs.size() > 1 || !done.isEmpty()) {
+                // a single failed file has said what went wrong; a line of zeros would add nothing
+                out.print(SummaryText.total(done, failures, totalNs));
+            }
             if (stats) {
                 out.printf(Locale.ROOT, "peak heap %.1f MB (sum of the heap pools' peaks), max heap %.0f MB%n",
                         peakHeapBytes() / 1e6, Runtime.getRuntime().maxMemory() / 1e6);
@@ -146,6 +169,14 @@ public final class StabilizeCommand implements Callable<Integer> {
         out.flush();
         err.flush();
         return failures == 0 ? ExitCodes.OK : ExitCodes.FAILURE;
+    }
+
+    /** {--from, --to} in us, or null when neither is given. */
+    private Long[] cropUs() {
+        if (fromS == null && toS == null) {
+            return null;
+        }
+        return new Long[] {fromS == null ? null : Math.round(fromS * 1e6), toS == null ? null : Math.round(toS * 1e6)};
     }
 
     private StabilizerConfig configFor(RecordingInfo info) {

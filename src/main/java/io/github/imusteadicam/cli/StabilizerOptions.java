@@ -1,6 +1,8 @@
 package io.github.imusteadicam.cli;
 
+import io.github.imusteadicam.batch.RunProvenance;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
@@ -8,6 +10,7 @@ import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
+import picocli.CommandLine;
 import picocli.CommandLine.Option;
 
 /** The stabilizer's parameters as command-line options, shared by every command that stabilizes. */
@@ -95,6 +98,37 @@ public final class StabilizerOptions {
             c.setBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
         }
         return c;
+    }
+
+    /**
+     * What a run of {@code spec}'s command writes into its outputs: the command line, and the source of
+     * each camera and calibration parameter (a user setting when its option was given).
+     */
+    public RunProvenance provenance(CommandLine.Model.CommandSpec spec) {
+        CommandLine.ParseResult pr = spec.commandLine().getParseResult();
+        RunProvenance p = RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs());
+        if (pr.hasMatchedOption("--fx") || pr.hasMatchedOption("--fy")) {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--fx/--fy");
+        } else if (pr.hasMatchedOption("--focal-mm")) {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--focal-mm " + focalMm);
+        } else {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, focalMm + " mm lens");
+        }
+        if (pr.hasMatchedOption("--cx") || pr.hasMatchedOption("--cy")) {
+            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.USER, "--cx/--cy");
+        } else {
+            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.DEFAULT, "array centre");
+        }
+        if (biasDegPerS != null) {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.USER, "--bias");
+        } else if (calibrateFrom != null) {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.ESTIMATED, "--calibrate-from " + calibrateFrom);
+        } else {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.DEFAULT, "none subtracted");
+        }
+        p.source(RunProvenance.Parameter.AXES, axes != null ? ParameterSource.USER : ParameterSource.DEFAULT,
+                axes != null ? "--axes" : "for the file format");
+        return p;
     }
 
     /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */

@@ -19,6 +19,8 @@ public final class SteadicamCli implements Runnable {
     /** The command line with this project's error handling (exit code 2 for bad input, 1 for failures). */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new SteadicamCli());
+        // --model rotation, --timing interpolated, --sensor DAVIS346 ...
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
         ErrorHandling.install(cl);
         return cl;
     }

@@ -12,7 +12,9 @@ final class SummaryText {
     static String of(StabilizationSummary s, boolean withSplit) {
         StabilizerStats t = s.stats();
         StringBuilder b = new StringBuilder();
-        b.append(String.format(Locale.ROOT, "%s -> %s (%s)%n", s.input(), s.output(), s.outputFormat()));
+        b.append(String.format(Locale.ROOT, "%s -> %s (%s)%n", s.input(), s.output(),
+                s.inputFormat().equals(s.outputFormat()) ? s.outputFormat()
+                        : s.outputFormat() + ", converted from " + s.inputFormat()));
         b.append(String.format(Locale.ROOT, "  events  %,d in, %,d out, %,d off-array (%.2f %%)%n", t.eventsIn, t.eventsOut,
                 t.offArray, t.eventsIn == 0 ? 0.0 : 100.0 * t.offArray / t.eventsIn));
         b.append(String.format(Locale.ROOT, "  timing  %,d interpolated, %,d extrapolated, %,d held, %,d before the first IMU sample%n",

@@ -12,8 +12,9 @@ import java.nio.file.Path;
 import java.util.List;
 
 /**
- * Writes jAER AEDAT 2.0 that {@link Aedat2Reader} and jAER read back: a header with the AEChip line and
- * the IMU full-scale preference entries (same syntax as jAER writes them), then big-endian records.
+ * Writes jAER AEDAT 2.0 that {@link Aedat2Reader} and jAER read back: a header (an AEDAT-2 source's own
+ * lines kept, then our {@link Provenance} lines, the AEChip line and the IMU full-scale preference
+ * entries where the source has none, same syntax as jAER writes them), then big-endian records.
  * Within a chunk, events, IMU samples (7 words sharing one timestamp) and AEDAT-2 pass-through records
  * are merged by timestamp; at equal timestamps pass-through comes first, then IMU, then events.
  * Timestamps are written as their low 32 bits (jAER's clock wraps the same way).
@@ -40,7 +41,7 @@ public final class Aedat2Writer implements RecordingWriter {
     private long skippedImuSamples;
     private long clampedImuValues;
 
-    private Aedat2Writer(Path out, RecordingInfo info) throws IOException {
+    private Aedat2Writer(Path out, RecordingInfo info, Provenance provenance) throws IOException {
         String chipLine = null;
         SensorModel model = null;
         if (Aedat2Reader.FORMAT.equals(info.format()) && info.headerText() != null) {
@@ -84,13 +85,23 @@ public final class Aedat2Writer implements RecordingWriter {
         buf = output.buf;
         StringBuilder h = new StringBuilder();
         h.append(Aedat2Reader.MAGIC).append("\r\n");
-        h.append("# This is a raw AE data file written by imu-steadicam\r\n");
-        h.append("# Data format is int32 address, int32 timestamp (8 bytes total), repeated for each event\r\n");
-        h.append("# Timestamps tick is 1 us\r\n");
-        h.append(chipLine).append("\r\n");
-        if (hasImu) {
+        // an AEDAT-2 source keeps its header (jAER's creation date, hardware interface, preferences), ours follows
+        String kept = keptHeader(info);
+        if (kept.isEmpty()) {
+            h.append("# This is a raw AE data file written by imu-steadicam\r\n");
+            h.append("# Data format is int32 address, int32 timestamp (8 bytes total), repeated for each event\r\n");
+            h.append("# Timestamps tick is 1 us\r\n");
+        }
+        h.append(kept);
+        h.append(provenance.commentLines("# "));
+        if (!kept.contains("AEChip:")) {
+            h.append(chipLine).append("\r\n");
+        }
+        if (hasImu && !kept.contains("\"ImuGyroScale\"")) {
             h.append("#                <entry key=\"ImuGyroScale\" value=\"GyroFullScaleDegPerSec")
                     .append(Aedat2Reader.GYRO_FULL_SCALES_DEG_PER_S[gi]).append("\"/>\r\n");
+        }
+        if (hasImu && !kept.contains("\"ImuAccelScale\"")) {
             h.append("#                <entry key=\"ImuAccelScale\" value=\"ImuAccelScaleG")
                     .append(Aedat2Reader.ACCEL_FULL_SCALES_G[ai]).append("\"/>\r\n");
         }
@@ -98,7 +109,27 @@ public final class Aedat2Writer implements RecordingWriter {
     }
 
     public static Aedat2Writer create(Path out, RecordingInfo info) throws IOException {
-        return new Aedat2Writer(out, info);
+        return new Aedat2Writer(out, info, new Provenance());
+    }
+
+    /** As {@link #create(Path, RecordingInfo)}, with what made the file added to the header. */
+    public static Aedat2Writer create(Path out, RecordingInfo info, Provenance provenance) throws IOException {
+        return new Aedat2Writer(out, info, provenance);
+    }
+
+    /** The header lines of an AEDAT-2 source after its magic line, each ended by CR LF; "" for other sources. */
+    private static String keptHeader(RecordingInfo info) {
+        if (!Aedat2Reader.FORMAT.equals(info.format()) || info.headerText() == null) {
+            return "";
+        }
+        StringBuilder b = new StringBuilder(info.headerText().length() + 256);
+        for (String line : info.headerText().split("\n")) {
+            String l = line.endsWith("\r") ? line.substring(0, line.length() - 1) : line;
+            if (l.startsWith("#") && !l.trim().equals(Aedat2Reader.MAGIC)) {
+                b.append(l).append("\r\n");
+            }
+        }
+        return b.toString();
     }
 
     /** The index of the jAER scale equal to {@code lsb} (within 0.1 %), else {@code fallback}. */

@@ -31,7 +31,7 @@ public final class Aedat3Writer implements RecordingWriter {
     private long skippedPassThrough;
     private long skippedEvents;
 
-    private Aedat3Writer(Path out, RecordingInfo info) throws IOException {
+    private Aedat3Writer(Path out, RecordingInfo info, Provenance provenance) throws IOException {
         SensorModel model = SensorModel.byName(info.sensor());
         if (model == null) {
             model = SensorModel.davisBySize(info.widthPx(), info.heightPx());
@@ -60,12 +60,18 @@ public final class Aedat3Writer implements RecordingWriter {
         h.append("#Start-Time: ").append(ZonedDateTime.now().format(DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss '(TZ'Z')'")))
                 .append("\r\n");
         h.append("#Written-By: imu-steadicam\r\n");
+        h.append(provenance.commentLines("#"));
         h.append(Aedat3Reader.END_HEADER).append("\r\n");
         buf.put(h.toString().getBytes(StandardCharsets.ISO_8859_1));
     }
 
     public static Aedat3Writer create(Path out, RecordingInfo info) throws IOException {
-        return new Aedat3Writer(out, info);
+        return new Aedat3Writer(out, info, new Provenance());
+    }
+
+    /** As {@link #create(Path, RecordingInfo)}, with what made the file as header lines. */
+    public static Aedat3Writer create(Path out, RecordingInfo info, Provenance provenance) throws IOException {
+        return new Aedat3Writer(out, info, provenance);
     }
 
     @Override

@@ -41,9 +41,16 @@ public final class Aedat4Writer implements RecordingWriter {
     public static final class Options {
         Aedat4Compression compression = Aedat4Compression.LZ4;
         int eventsPerPacket = 16_384;
+        Provenance provenance = new Provenance();
 
         public Options compression(Aedat4Compression c) {
             this.compression = java.util.Objects.requireNonNull(c);
+            return this;
+        }
+
+        /** What made the file: string attributes "steadicam.KEY" of the event stream's info node. */
+        public Options provenance(Provenance p) {
+            this.provenance = java.util.Objects.requireNonNull(p);
             return this;
         }
 
@@ -128,6 +135,13 @@ public final class Aedat4Writer implements RecordingWriter {
                     "External triggers and special signals.", source, c);
             streams.add(s);
             tr = s.id;
+        }
+        for (Aedat4Stream s : streams) {
+            if (s.id == ev) {
+                // a stabilized source's entries are replaced: an info node holds each key once
+                s.info.keySet().removeIf(k -> k.startsWith(Provenance.PREFIX));
+                options.provenance.entries().forEach((k, v) -> s.setInfo(Provenance.PREFIX + k, "string", v));
+            }
         }
         eventStreamId = ev;
         imuStreamId = im;

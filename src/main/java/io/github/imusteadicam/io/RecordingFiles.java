@@ -57,13 +57,18 @@ public final class RecordingFiles {
      * .aedat3 = 3.1, .aedat4 = 4.0. {@code info} describes the incoming data (sensor, IMU axes, scales).
      */
     public static RecordingWriter create(Path out, RecordingInfo info, String format) throws IOException {
+        return create(out, info, format, new Provenance());
+    }
+
+    /** As {@link #create(Path, RecordingInfo, String)}, with what made the file written where the format allows. */
+    public static RecordingWriter create(Path out, RecordingInfo info, String format, Provenance provenance) throws IOException {
         switch (format == null ? formatForExtension(out) : normalizeFormat(format)) {
             case AEDAT2:
-                return Aedat2Writer.create(out, info);
+                return Aedat2Writer.create(out, info, provenance);
             case AEDAT3:
-                return Aedat3Writer.create(out, info);
+                return Aedat3Writer.create(out, info, provenance);
             default:
-                return Aedat4Writer.create(out, info);
+                return Aedat4Writer.create(out, info, new Aedat4Writer.Options().provenance(provenance));
         }
     }
 

@@ -41,7 +41,7 @@ public final class Aedat4InteropExport {
         }
         Path src = found.get();
         Path out = outDir.resolve(name + ".aedat4");
-        Aedat4RoundTripTest.copy(src, out, new Aedat4Writer.Options().compression(c));
+        Aedat4RoundTripTest.copy(src, out, new Aedat4Writer.Options().compression(c).provenance(provenance(name)));
         export(out, outDir, name, src);
     }
 
@@ -50,7 +50,7 @@ public final class Aedat4InteropExport {
         RecordingInfo info = new RecordingInfo("AEDAT-2.0", "DAVIS240C_SYNTH", 240, 180, true,
                 AxisMapping.DAVIS_RAW, 32.8, 4096, "");
         Path out = outDir.resolve(name + ".aedat4");
-        try (RecordingWriter w = Aedat4Writer.create(out, info)) {
+        try (RecordingWriter w = Aedat4Writer.create(out, info, new Aedat4Writer.Options().provenance(provenance(name)))) {
             RecordingChunk c = new RecordingChunk(50_000, 100);
             long t0 = 1_650_000_000_000_000L;
             for (int k = 0; k < 4; k++) {
@@ -70,6 +70,12 @@ public final class Aedat4InteropExport {
             }
         }
         export(out, outDir, name, null);
+    }
+
+    /** Provenance as stabilize writes it, with characters that need XML escaping, so the check sees them survive. */
+    static Provenance provenance(String name) {
+        return new Provenance().put("tool", "imu-steadicam interop check").put("command", "steadicam stabilize in.aedat -o '"
+                + name + ".aedat4' --fx 300 <&>\"").put("camera.focalLengthPx", "300.00 300.00 (user setting: --fx/--fy)");
     }
 
     private static void export(Path aedat, Path outDir, String name, Path reference) throws IOException {
@@ -124,12 +130,22 @@ public final class Aedat4InteropExport {
                 + "  \"imu\": " + imu + ",\n"
                 + "  \"triggers\": " + triggers + ",\n"
                 + "  \"frames\": " + frames + ",\n"
+                + "  \"provenance\": " + io.github.imusteadicam.report.Json.write(provenanceFound(info)).strip() + ",\n"
                 + "  \"events_csv\": \"" + outDir.resolve(name + "-events.csv").toAbsolutePath() + "\",\n"
                 + "  \"imu_csv\": \"" + outDir.resolve(name + "-imu.csv").toAbsolutePath() + "\",\n"
                 + "  \"triggers_csv\": \"" + outDir.resolve(name + "-triggers.csv").toAbsolutePath() + "\"\n"
                 + "}\n";
         Files.writeString(outDir.resolve(name + ".json"), json);
         System.out.printf("%s: %d events, %d IMU, %d triggers, %d frames -> %s%n", name, events, imu, triggers, frames, aedat);
+    }
+
+    /** The provenance entries our reader finds in the file's header. */
+    private static java.util.Map<String, Object> provenanceFound(RecordingInfo info) {
+        java.util.Map<String, Object> m = new java.util.LinkedHashMap<>();
+        for (java.util.Map.Entry<String, String> e : Provenance.find(info.headerText())) {
+            m.put(e.getKey(), e.getValue());
+        }
+        return m;
     }
 
     private static int bits(float f) {
