@@ -5,14 +5,16 @@ import java.util.Locale;
 import java.util.concurrent.atomic.AtomicLongArray;
 
 /**
- * A one-line progress bar on stderr: bytes read over the total size of the inputs, redrawn with a
- * carriage return a few times a second by a daemon thread. Disabled, it does nothing.
+ * A one-line progress bar on stderr with the time left: bytes read over the total size of the inputs
+ * (or simulated time over the duration), redrawn with a carriage return a few times a second by a
+ * daemon thread. Disabled, it does nothing.
  */
 final class ProgressBar implements AutoCloseable {
     private static final int WIDTH = 30;
     private static final long REDRAW_MS = 250;
 
     private final PrintWriter err;
+    private final boolean time;
     private final long totalBytes;
     private final AtomicLongArray bytesPerFile;
     private final Thread thread;
@@ -20,7 +22,17 @@ final class ProgressBar implements AutoCloseable {
     private volatile boolean running = true;
 
     ProgressBar(PrintWriter err, long[] fileSizes, boolean enabled) {
+        this(err, fileSizes, enabled, false);
+    }
+
+    /** A bar over {@code totalUs} microseconds of simulated (or recorded) time, updated with {@link #update}. */
+    static ProgressBar overTime(PrintWriter err, long totalUs, boolean enabled) {
+        return new ProgressBar(err, new long[] {totalUs}, enabled, true);
+    }
+
+    private ProgressBar(PrintWriter err, long[] fileSizes, boolean enabled, boolean time) {
         this.err = err;
+        this.time = time;
         long t = 0;
         for (long s : fileSizes) {
             t += s;
@@ -61,18 +73,65 @@ final class ProgressBar implements AutoCloseable {
     }
 
     private synchronized void draw() {
-        err.print("\r" + line(done(), totalBytes, (System.nanoTime() - startNs) / 1e9));
+        double s = (System.nanoTime() - startNs) / 1e9;
+        err.print("\r" + (time ? timeLine(done(), totalBytes, s) : line(done(), totalBytes, s)));
         err.flush();
     }
 
     /** The bar's text for {@code done} of {@code total} bytes after {@code seconds}. */
     static String line(long done, long total, double seconds) {
+        double mbPerS = seconds > 0 ? done / 1e6 / seconds : 0;
+        return String.format(Locale.ROOT, "%s  %.1f / %.1f MB  %.1f MB/s%s", bar(done, total), done / 1e6, total / 1e6,
+                mbPerS, eta(done, total, seconds));
+    }
+
+    /** The bar's text for {@code doneUs} of {@code totalUs} of recording time after {@code seconds}. */
+    static String timeLine(long doneUs, long totalUs, double seconds) {
+        return String.format(Locale.ROOT, "%s  %.2f / %.2f s%s", bar(doneUs, totalUs), doneUs / 1e6, totalUs / 1e6,
+                eta(doneUs, totalUs, seconds));
+    }
+
+    private static String bar(long done, long total) {
         double f = Math.min(1.0, (double) done / Math.max(1, total));
         int filled = (int) Math.round(f * WIDTH);
-        String bar = "#".repeat(filled) + ".".repeat(WIDTH - filled);
-        double mbPerS = seconds > 0 ? done / 1e6 / seconds : 0;
-        return String.format(Locale.ROOT, "[%s] %3.0f%%  %.1f / %.1f MB  %.1f MB/s", bar, 100 * f, done / 1e6,
-                total / 1e6, mbPerS);
+        return String.format(Locale.ROOT, "[%s] %3.0f%%", "#".repeat(filled) + ".".repeat(WIDTH - filled), 100 * f);
+    }
+
+    /** "  ETA 1:05" from the rate so far; empty until there is a rate to go by, or when done. */
+    static String eta(long done, long total, double seconds) {
+        if (done <= 0 || done >= total || seconds < 0.5) {
+            return "";
+        }
+        long left = Math.round(seconds * (total - done) / done);
+        return left >= 3600 ? String.format(Locale.ROOT, "  ETA %d:%02d:%02d", left / 3600, left / 60 % 60, left % 60)
+                : String.format(Locale.ROOT, "  ETA %d:%02d", left / 60, left % 60);
+    }
+
+    /** {@code r}, telling this bar its byte position (as file {@code i}) after each chunk. */
+    io.github.imusteadicam.io.RecordingReader tracking(io.github.imusteadicam.io.RecordingReader r, int i) {
+        return new io.github.imusteadicam.io.RecordingReader() {
+            @Override
+            public io.github.imusteadicam.io.RecordingInfo info() {
+                return r.info();
+            }
+
+            @Override
+            public boolean read(io.github.imusteadicam.io.RecordingChunk chunk) throws java.io.IOException {
+                boolean more = r.read(chunk);
+                update(i, r.position());
+                return more;
+            }
+
+            @Override
+            public long position() {
+                return r.position();
+            }
+
+            @Override
+            public void close() throws java.io.IOException {
+                r.close();
+            }
+        };
     }
 
     @Override

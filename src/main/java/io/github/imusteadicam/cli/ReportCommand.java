@@ -34,6 +34,9 @@ public final class ReportCommand implements Callable<Integer> {
     @Option(names = "--force", description = "write into an existing, non-empty folder, replacing its report files")
     boolean force;
 
+    @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
+    boolean progress;
+
     @Mixin
     ReportOptions report;
 
@@ -68,7 +71,9 @@ public final class ReportCommand implements Callable<Integer> {
         if (segment != null) {
             out.println(FileStabilization.calibrateFrom(input, config, segment));
         }
-        try (RecordingReader r = RecordingFiles.open(input)) {
+        try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},
+                progress || System.console() != null);
+                RecordingReader r = bar.tracking(RecordingFiles.open(input), 0)) {
             rec = ReportRecording.collect(r, config, report.fromUs(), report.toUs(), report.maxEvents, report.holdBack);
         }
         if (rec.stats.imuUsed == 0) {

@@ -1,7 +1,9 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.OutputFiles;
+import io.github.imusteadicam.batch.RunProvenance;
 import io.github.imusteadicam.batch.SimulatedRecordingReader;
+import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingWriter;
@@ -51,6 +53,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--force", description = "replace an existing output")
     boolean force;
 
+    @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
+    boolean progress;
+
     @Mixin
     DebugOption debugOption;
 
@@ -77,9 +82,13 @@ public final class SimulateCommand implements Callable<Integer> {
         String name = (sensor == Sensor.davis240 ? "DAVIS240C" : "DAVIS346B");
         long start = System.nanoTime();
         long[] counts = new long[2];
+        long[] firstUs = {Long.MIN_VALUE};
         Path temp = OutputFiles.createTemp(output);
-        try {
-            try (RecordingWriter w = RecordingFiles.create(temp, SimulatedRecordingReader.infoFor(cam, name), fmt)) {
+        Provenance made = RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs()).shared()
+                .put("simulator", String.format(Locale.ROOT, "preset %s, sensor %s, seed %d, %.3f s", preset, sensor, seed, seconds))
+                .put("camera", name + ", " + cam.widthPx() + "x" + cam.heightPx() + " px, simulated 6 mm lens");
+        try (ProgressBar bar = ProgressBar.overTime(spec.commandLine().getErr(), us, progress || System.console() != null)) {
+            try (RecordingWriter w = RecordingFiles.create(temp, SimulatedRecordingReader.infoFor(cam, name), fmt, made)) {
                 RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
                 sim.stream(c -> {
                     chunk.clear();
@@ -93,6 +102,10 @@ public final class SimulateCommand implements Callable<Integer> {
                     }
                     counts[0] += c.events.size;
                     counts[1] += c.imu.size;
+                    if (firstUs[0] == Long.MIN_VALUE) {
+                        firstUs[0] = c.startUs;
+                    }
+                    bar.update(0, c.endUs - firstUs[0]);
                     try {
                         w.write(chunk);
                     } catch (IOException e) {

@@ -17,7 +17,7 @@ class DemoCommandTest {
         DemoCommand demo = new DemoCommand();
         demo.out = new PrintStream(buf, true, StandardCharsets.UTF_8);
         picocli.CommandLine cl = new picocli.CommandLine(demo);
-        assertEquals(0, cl.execute("--seconds", "0.3"));
+        assertEquals(0, cl.execute("--seconds", "0.3", "--no-report"));
         String text = buf.toString(StandardCharsets.UTF_8);
         Matcher m = Pattern.compile("IMU Steadicam \\(ROTATION[^\\n]*?\\s+([0-9.]+)\\s+([0-9.]+)\\s+([0-9.]+)").matcher(text);
         assertTrue(m.find(), text);

@@ -118,7 +118,11 @@ class OtherCommandsTest {
 
     @Test
     void progressLine() {
-        assertEquals("[###############...............]  50%  5.0 / 10.0 MB  2.5 MB/s", ProgressBar.line(5_000_000, 10_000_000, 2));
+        assertEquals("[###############...............]  50%  5.0 / 10.0 MB  2.5 MB/s  ETA 0:02", ProgressBar.line(5_000_000, 10_000_000, 2));
+        assertEquals("[#######################.......]  75%  1.50 / 2.00 s  ETA 0:10", ProgressBar.timeLine(1_500_000, 2_000_000, 30));
+        assertEquals("  ETA 1:01:40", ProgressBar.eta(1, 100, 37.37));
+        assertEquals("", ProgressBar.eta(0, 100, 5), "no rate yet");
+        assertEquals("", ProgressBar.eta(100, 100, 5), "done");
     }
 
     @Test
