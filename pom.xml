@@ -162,6 +162,8 @@
                   <manifestEntries>
                     <!-- read by the version option and by `steadicam jaer install` to find imu-steadicam-VERSION.jar -->
                     <Implementation-Version>${project.version}</Implementation-Version>
+                    <!-- lz4-java and zstd-jni load native code: JDK 24+ warns about it unless the jar allows it -->
+                    <Enable-Native-Access>ALL-UNNAMED</Enable-Native-Access>
                   </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
