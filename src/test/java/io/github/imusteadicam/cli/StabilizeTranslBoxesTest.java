@@ -8,7 +8,6 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -23,9 +22,13 @@ class StabilizeTranslBoxesTest {
 
     static FileContents raw;
 
-    @BeforeAll
-    static void readRaw() throws Exception {
-        raw = FileContents.read(CliRun.translBoxes());
+    /** Per test (read once), so that a missing recording shows each test as skipped. */
+    @org.junit.jupiter.api.BeforeEach
+    void readRaw() throws Exception {
+        Path p = CliRun.translBoxes();
+        if (raw == null) {
+            raw = FileContents.read(p);
+        }
     }
 
     static long number(String text, String regex) {

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
-import org.junit.jupiter.api.BeforeAll;
+import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 
 /** The real DAVIS240C file must decode to the reference values of decode_output.txt. */
@@ -17,9 +17,14 @@ class Aedat2ReaderTranslBoxesTest {
     static String scaleSource;
     static long endPosition;
 
-    @BeforeAll
-    static void readFile() throws Exception {
-        try (Aedat2Reader r = Aedat2Reader.open(TestFiles.translBoxes())) {
+    /** Per test (read once), so that a missing recording shows each test as skipped. */
+    @org.junit.jupiter.api.BeforeEach
+    void readFile() throws Exception {
+        Path p = TestFiles.translBoxes();
+        if (info != null) {
+            return;
+        }
+        try (Aedat2Reader r = Aedat2Reader.open(p)) {
             info = r.info();
             all = RecordingContents.readAll(r);
             dropped = r.droppedIncompleteImuSamples();
