@@ -9,6 +9,7 @@ import io.github.imusteadicam.core.imu.ImuSampleCheck;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.ReaderOptions;
+import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingInfo;
@@ -43,6 +44,8 @@ public final class FileStabilization {
      * @param autoCalibrate self-calibrate from the recording first (then stabilize with the estimate when it
      *     does not make the output less sharp), or null for no self-calibration
      * @param readerOptions repairs the readers may make (lenient timestamps, salvage of a cut end)
+     * @param provenance what made the output, written into its header; null for none
+     * @param cropUs {from, to} in us after the first record (either may be null), or null for all
      */
     public record Settings(
             String outputFormat,
@@ -52,7 +55,17 @@ public final class FileStabilization {
             boolean holdBack,
             LongConsumer progressBytes,
             ReaderOptions readerOptions,
-            MotionCalibrator.Settings autoCalibrate) {}
+            MotionCalibrator.Settings autoCalibrate,
+            RunProvenance provenance,
+            Long[] cropUs) {
+
+        /** Settings that read the input as it is, with no self-calibration, provenance or crop. */
+        public Settings(String outputFormat, Function<RecordingInfo, StabilizerConfig> configFor, long[] calibrationSegmentUs,
+                boolean passThroughWithoutImu, boolean holdBack, LongConsumer progressBytes) {
+            this(outputFormat, configFor, calibrationSegmentUs, passThroughWithoutImu, holdBack, progressBytes,
+                    ReaderOptions.DEFAULT, null, null, null);
+        }
+    }
 
     private FileStabilization() {}
 
@@ -150,6 +163,7 @@ public final class FileStabilization {
         // pan that moves a quarter of the events off the array): it only counts them.
         Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
+        TimeCrop crop = s.cropUs() == null ? null : new TimeCrop(s.cropUs()[0], s.cropUs()[1]);
         feeder.setFlagOffArray(false);
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
@@ -159,9 +173,10 @@ public final class FileStabilization {
         long passThrough = 0;
         long skipped;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
+            Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config);
             RecordingWriter w;
             try {
-                w = RecordingFiles.create(temp, r.info(), outFormat);
+                w = RecordingFiles.create(temp, r.info(), outFormat, made);
             } catch (IOException e) {
                 throw OutputFiles.outputFailure(out, e);
             }
@@ -174,16 +189,23 @@ public final class FileStabilization {
                     if (!more) {
                         break;
                     }
+                    if (crop != null) {
+                        crop.see(chunk);
+                    }
+                    boolean last = crop != null && crop.pastEnd(chunk);
                     feeder.process(chunk);
                     long t2 = System.nanoTime();
                     warpNs += t2 - t1;
-                    passThrough += writeAll(feeder, w, timing, out);
+                    passThrough += writeAll(feeder, w, timing, crop, config, out);
                     if (s.progressBytes() != null) {
                         s.progressBytes().accept(r.position());
                     }
+                    if (last) {
+                        break;
+                    }
                 }
                 feeder.flush();
-                passThrough += writeAll(feeder, w, timing, out);
+                passThrough += writeAll(feeder, w, timing, crop, config, out);
             } finally {
                 long t = System.nanoTime();
                 try {
@@ -216,12 +238,18 @@ public final class FileStabilization {
         if (skipped > 0) {
             notes.add(skipped + " pass-through record(s) of " + inFormat + " cannot be written as " + outFormat + " and were left out");
         }
-        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, copy(st), passThrough - skipped, skipped,
+        io.github.imusteadicam.core.StabilizerStats stats = copy(st);
+        if (crop != null) {
+            stats.eventsOut = crop.eventsKept();
+            notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
+        }
+        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
                 readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
     }
 
     /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
-    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, Path out) throws IOException {
+    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, TimeCrop crop,
+            StabilizerConfig config, Path out) throws IOException {
         int passThrough = 0;
         while (true) {
             long t0 = System.nanoTime();
@@ -230,6 +258,9 @@ public final class FileStabilization {
             timing[0] += t1 - t0;
             if (done == null) {
                 return passThrough;
+            }
+            if (crop != null) {
+                crop.apply(done, config.camera().widthPx(), config.camera().heightPx());
             }
             passThrough += done.passThrough.size();
             try {

@@ -1,6 +1,8 @@
 package io.github.imusteadicam.cli;
 
+import io.github.imusteadicam.batch.RunProvenance;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
@@ -17,6 +19,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
@@ -200,6 +203,37 @@ public final class StabilizerOptions {
         boolean centre = !(given.hasMatchedOption("--cx") || given.hasMatchedOption("--cy"));
         boolean delay = !given.hasMatchedOption("--imu-delay-ms");
         return io.github.imusteadicam.core.calibration.MotionCalibrator.Settings.defaults().withEstimated(delay, focal, centre);
+    }
+
+    /**
+     * What a run of {@code spec}'s command writes into its outputs: the command line, and the source of
+     * each camera and calibration parameter (a user setting when its option was given).
+     */
+    public RunProvenance provenance(CommandLine.Model.CommandSpec spec) {
+        CommandLine.ParseResult pr = spec.commandLine().getParseResult();
+        RunProvenance p = RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs());
+        if (pr.hasMatchedOption("--fx") || pr.hasMatchedOption("--fy")) {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--fx/--fy");
+        } else if (pr.hasMatchedOption("--focal-mm")) {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--focal-mm " + focalMm);
+        } else {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, focalMm + " mm lens");
+        }
+        if (pr.hasMatchedOption("--cx") || pr.hasMatchedOption("--cy")) {
+            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.USER, "--cx/--cy");
+        } else {
+            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.DEFAULT, "array centre");
+        }
+        if (biasDegPerS != null) {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.USER, "--bias");
+        } else if (calibrateFrom != null) {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.ESTIMATED, "--calibrate-from " + calibrateFrom);
+        } else {
+            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.DEFAULT, "none subtracted");
+        }
+        p.source(RunProvenance.Parameter.AXES, axes != null ? ParameterSource.USER : ParameterSource.DEFAULT,
+                axes != null ? "--axes" : "for the file format");
+        return p;
     }
 
     /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */
