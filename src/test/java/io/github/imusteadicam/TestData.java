@@ -80,6 +80,7 @@ public final class TestData {
             case "davis346-aestream" -> "GitHub aestream/aestream, example/davis.aedat4, MIT; bundled in src/test/resources/data";
             case "davis346-aedat-pypi" -> "PyPI aedat 2.3.0 sdist, tests/data/test_data.aedat4, MIT; bundled in src/test/resources/data";
             case "dv-processing-fixtures" -> "written for this project with dv-processing 2.0.4; bundled in src/test/resources/data";
+            case "hostile" -> "hostile reproducers of the shared data folder (../shared/data/hostile/README.md); not bundled";
             default -> "see ../shared/data/README.md";
         };
     }

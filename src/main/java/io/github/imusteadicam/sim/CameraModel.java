@@ -162,18 +162,19 @@ public final class CameraModel {
             out[1] = Double.NaN;
             return;
         }
+        if (!hasLensDistortion()) {
+            out[0] = fxPx * x / z + cxPx; // the pinhole's arithmetic as it always was: simulated files stay bit-identical
+            out[1] = fyPx * y / z + cyPx;
+            return;
+        }
         double xn = x / z;
         double yn = y / z;
-        if (hasLensDistortion()) {
-            double r2 = xn * xn + yn * yn;
-            double radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
-            double xd = xn * radial + 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
-            double yd = yn * radial + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
-            xn = xd;
-            yn = yd;
-        }
-        out[0] = fxPx * xn + cxPx;
-        out[1] = fyPx * yn + cyPx;
+        double r2 = xn * xn + yn * yn;
+        double radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
+        double xd = xn * radial + 2 * p1 * xn * yn + p2 * (r2 + 2 * xn * xn);
+        double yd = yn * radial + p1 * (r2 + 2 * yn * yn) + 2 * p2 * xn * yn;
+        out[0] = fxPx * xd + cxPx;
+        out[1] = fyPx * yd + cyPx;
     }
 
     /**

@@ -25,12 +25,7 @@ import org.junit.jupiter.api.Test;
  */
 class SegmentCalibrationTranslBoxesTest {
     static Path translBoxes() {
-        Path p = Path.of(System.getProperty("user.dir")).resolve("../shared/data/davis240c-translBoxes/IMU_translBoxes.aedat")
-                .normalize();
-        if (!Files.isRegularFile(p)) {
-            fail("test data missing: " + p + " (the shared/ data folder must sit beside the project checkout)");
-        }
-        return p;
+        return io.github.imusteadicam.TestData.file(io.github.imusteadicam.TestData.TRANSL_BOXES);
     }
 
     @Test
@@ -85,9 +80,7 @@ class SegmentCalibrationTranslBoxesTest {
 
     @Test
     void aStillCameraIsStillAccepted() throws Exception {
-        Path file = Path.of(System.getProperty("user.dir")).resolve("../shared/data/davis346-aedat-pypi").normalize();
-        Path aedat = Files.list(file).filter(p -> p.toString().endsWith(".aedat4")).findFirst()
-                .orElseThrow(() -> new AssertionError("test data missing: " + file));
+        Path aedat = io.github.imusteadicam.TestData.file(io.github.imusteadicam.TestData.AEDAT_PYPI);
         GyroCalibration v;
         try (RecordingReader r = RecordingFiles.open(aedat)) {
             StabilizerConfig config = new StabilizerConfig(CameraGeometry.fromLens(r.info().widthPx(), r.info().heightPx(),

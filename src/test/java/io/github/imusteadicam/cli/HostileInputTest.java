@@ -72,7 +72,7 @@ class HostileInputTest {
     void lz4BombIsRefusedInOneLine() throws Exception {
         Path in = tmp.resolve("bomb.aedat4");
         try (java.io.InputStream gz = new java.util.zip.GZIPInputStream(
-                Files.newInputStream(CliRun.shared("hostile/lz4_bomb_2.2GB.aedat4.gz")))) {
+                Files.newInputStream(io.github.imusteadicam.TestData.file("hostile/lz4_bomb_2.2GB.aedat4.gz")))) {
             Files.copy(gz, in);
         }
         CliRun info = CliRun.of("info", in.toString());

@@ -28,7 +28,7 @@ class ImuSanityTest {
 
     private Path nanRecording() throws Exception {
         Path f = tmp.resolve("nan_gyro_one_sample.aedat4");
-        try (InputStream in = new GZIPInputStream(Files.newInputStream(CliRun.shared("hostile/nan_gyro_one_sample.aedat4.gz")));
+        try (InputStream in = new GZIPInputStream(Files.newInputStream(io.github.imusteadicam.TestData.file("hostile/nan_gyro_one_sample.aedat4.gz")));
                 OutputStream out = Files.newOutputStream(f)) {
             in.transferTo(out);
         }

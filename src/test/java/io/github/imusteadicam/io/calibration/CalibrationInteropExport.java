@@ -32,8 +32,8 @@ public final class CalibrationInteropExport {
                 Optional.of(ImuCalibration.of(r, new double[] {3.0, -2.0, 1.0}, -2000))));
         Path xml = dir.resolve("fixture.xml");
         Files.write(xml, DvCalibrationFilesTest.resource("calibration_fixture.xml"));
-        Path json = Path.of(System.getProperty("user.dir")).resolve("../shared/data/dv-processing-fixtures/calibration_fixture.json")
-                .normalize();
+        Path json = dir.resolve("calibration_fixture.json");
+        Files.write(json, DvCalibrationFilesTest.resource("calibration_fixture.json"));
         try (Writer out = Files.newBufferedWriter(outDir.resolve("calibration-check.json")); JsonWriter w = new JsonWriter(out)) {
             w.setIndent("  ");
             w.beginObject().name("kind").value("calibration").name("files").beginArray();
