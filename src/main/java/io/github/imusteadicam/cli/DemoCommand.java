@@ -100,7 +100,7 @@ public final class DemoCommand implements Callable<Integer> {
         }
         io.github.imusteadicam.report.StabilizationReport.Result res = io.github.imusteadicam.report.StabilizationReport.write(r,
                 new io.github.imusteadicam.report.StabilizationReport.Settings(50_000, null, SimulatedEvaluation.DEFAULT_WINDOW_US,
-                        3, false, "DROP", true), dir, "simulated Fig. 5 shake");
+                        3, false, "DROP", true, null), dir, "simulated Fig. 5 shake");
         out.printf(Locale.ROOT, "%nReport of the simulated recording (first row's settings) written to %s%n", dir.toAbsolutePath());
         out.printf(Locale.ROOT, "  fastest.png, at.png (raw | stabilized), motion.png (gyro and transform), metrics.json "
                 + "(S_G gain x%.3f)%n", res.quality().gaussianGain());

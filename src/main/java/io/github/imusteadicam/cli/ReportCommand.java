@@ -3,6 +3,7 @@ package io.github.imusteadicam.cli;
 import io.github.imusteadicam.batch.FileStabilization;
 import io.github.imusteadicam.batch.StabilizationRefusedException;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.CameraProvenance;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.report.ReportRecording;
@@ -56,10 +57,13 @@ public final class ReportCommand implements Callable<Integer> {
         long[] segment = stabilizer.calibrationSegmentUs();
         StabilizerConfig config;
         ReportRecording rec;
+        CameraProvenance sources;
+        double pitch;
         try (RecordingReader r = RecordingFiles.open(input)) {
             FileStabilization.checkStreams(input, r.info(), false);
-            double pitch = StabilizerOptions.pitchForSize(r.info().widthPx(), r.info().heightPx());
+            pitch = StabilizerOptions.pitchForSize(r.info().widthPx(), r.info().heightPx());
             config = stabilizer.toConfig(r.info().widthPx(), r.info().heightPx(), pitch, r.info().gyroAxes());
+            sources = stabilizer.provenance(r.info().headerText());
         }
         PrintWriter out = spec.commandLine().getOut();
         if (segment != null) {
@@ -71,9 +75,10 @@ public final class ReportCommand implements Callable<Integer> {
         if (rec.stats.imuUsed == 0) {
             throw new StabilizationRefusedException(input + ": the recording holds no IMU samples, so there is nothing to report");
         }
-        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name()), dir,
+        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name(), sources.toMap(config)), dir,
                 input.getFileName().toString());
         out.print(describe(res, rec, dir));
+        out.println("  camera  " + sources.describe(config, pitch));
         out.flush();
         return ExitCodes.OK;
     }

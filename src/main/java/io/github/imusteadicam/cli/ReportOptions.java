@@ -67,8 +67,8 @@ public final class ReportOptions {
         return toS == null ? Long.MAX_VALUE / 4 : Math.round(toS * 1e6);
     }
 
-    StabilizationReport.Settings settings(String offArrayPolicy) {
+    StabilizationReport.Settings settings(String offArrayPolicy, java.util.Map<String, Object> cameraSources) {
         return new StabilizationReport.Settings(Math.round(windowMs * 1000), atS == null ? null : Math.round(atS * 1e6),
-                Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack);
+                Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack, cameraSources);
     }
 }

@@ -18,7 +18,6 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import java.util.function.Function;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -100,7 +99,6 @@ public final class StabilizeCommand implements Callable<Integer> {
             sizes[i] = Files.size(inputs.get(i));
         }
         boolean showBar = !quiet && (progress || System.console() != null);
-        Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
         long start = System.nanoTime();
@@ -109,7 +107,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             List<Future<StabilizationSummary>> futures = new ArrayList<>();
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
-                FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
+                FileStabilization.Settings s = new FileStabilization.Settings(format, info -> configFor(inputs.get(k), info), segment,
                         passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes));
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
@@ -136,6 +134,7 @@ public final class StabilizeCommand implements Callable<Integer> {
         if (!quiet) {
             for (StabilizationSummary s : done) {
                 out.print(SummaryText.of(s, stats));
+                out.print(cameraLines.getOrDefault(s.input(), ""));
             }
             out.print(SummaryText.total(done, failures, totalNs));
             if (stats) {
@@ -148,9 +147,17 @@ public final class StabilizeCommand implements Callable<Integer> {
         return failures == 0 ? ExitCodes.OK : ExitCodes.FAILURE;
     }
 
-    private StabilizerConfig configFor(RecordingInfo info) {
+    /** The camera line of each input, by input path (made when its configuration is). */
+    private final java.util.Map<Path, String> cameraLines = new java.util.concurrent.ConcurrentHashMap<>();
+
+    private StabilizerConfig configFor(Path in, RecordingInfo info) {
         double pitch = StabilizerOptions.pitchForSize(info.widthPx(), info.heightPx());
-        return stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+        StabilizerConfig c = stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+        cameraLines.put(in, "  camera  " + stabilizer.provenance(info.headerText()).describe(c, pitch) + System.lineSeparator()
+                + String.format(Locale.ROOT, "  mode    %s (tau %s ms, reset at %.0f deg)%n", stabilizer.mode(),
+                        Double.isInfinite(c.tauPanTiltMs()) ? "inf" : String.format(Locale.ROOT, "%.0f", c.tauPanTiltMs()),
+                        c.resetLimitDeg()));
+        return c;
     }
 
     /** Sum of the peak usages of the heap pools: an upper bound of the peak heap in use. */

@@ -1,7 +1,10 @@
 package io.github.imusteadicam.cli;
 
+import io.github.imusteadicam.core.StabilizationMode;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
@@ -12,19 +15,22 @@ import picocli.CommandLine.Option;
 
 /** The stabilizer's parameters as command-line options, shared by every command that stabilizes. */
 public final class StabilizerOptions {
-    @Option(names = "--tau-ms", description = "high-pass time constant for pan and tilt, ms; 'inf' = off (default: ${DEFAULT-VALUE})",
-            defaultValue = "1000")
+    @Option(names = "--mode", description = "LOCK: the view stays on the scene (no high-pass, reset at 15 deg; the default); "
+            + "FOLLOW: the view follows deliberate pans (high-pass tau 2500 ms, reset at 30 deg)")
+    StabilizationMode mode;
+
+    @Option(names = "--tau-ms", description = "high-pass time constant for pan and tilt, ms; 'inf' = off (default: the mode's)")
     String tauMs;
 
     @Option(names = "--tau-roll-ms", description = "high-pass time constant for roll, ms; 'inf' = off (default: same as --tau-ms)")
     String tauRollMs;
 
-    @Option(names = "--limit-deg", description = "saccade reset limit, degrees (default: ${DEFAULT-VALUE})", defaultValue = "30")
-    double limitDeg;
+    @Option(names = "--limit-deg", description = "saccade reset limit, degrees (default: the mode's)")
+    Double limitDeg;
 
-    @Option(names = "--focal-mm", description = "lens focal length, mm; pixel pitch from the sensor (default: ${DEFAULT-VALUE})",
-            defaultValue = "4.5")
-    double focalMm;
+    @Option(names = "--focal-mm", description = "lens focal length, mm; pixel pitch from the sensor (default: "
+            + CameraGeometry.DEFAULT_FOCAL_LENGTH_MM + ")")
+    Double focalMm;
 
     @Option(names = "--fx", description = "focal length x in pixels (overrides --focal-mm)")
     Double fxPx;
@@ -69,20 +75,26 @@ public final class StabilizerOptions {
 
     /** The configuration for a sensor of this size and pitch whose gyro axes the reader reports. */
     public StabilizerConfig toConfig(int widthPx, int heightPx, double pixelPitchUm, AxisMapping sourceAxes) {
-        CameraGeometry cam = CameraGeometry.fromLens(widthPx, heightPx, pixelPitchUm, focalMm);
+        CameraGeometry cam = CameraGeometry.fromLens(widthPx, heightPx, pixelPitchUm,
+                focalMm != null ? focalMm : CameraGeometry.DEFAULT_FOCAL_LENGTH_MM);
         if (fxPx != null) {
             cam = cam.withFocalLengths(fxPx, fyPx != null ? fyPx : fxPx);
         }
         if (cxPx != null || cyPx != null) {
             cam = cam.withPrincipalPoint(cxPx != null ? cxPx : cam.cxPx(), cyPx != null ? cyPx : cam.cyPx());
         }
-        double tau = parseMs(tauMs, "--tau-ms");
-        double tauRoll = tauRollMs == null ? tau : parseMs(tauRollMs, "--tau-roll-ms");
-        StabilizerConfig c = new StabilizerConfig(cam)
-                .setTauPanTiltMs(tau)
-                .setTauRollMs(tauRoll)
-                .setResetLimitDeg(limitDeg)
-                .setWarpModel(model)
+        StabilizerConfig c = mode().applyTo(new StabilizerConfig(cam));
+        if (tauMs != null) {
+            double tau = parseMs(tauMs, "--tau-ms");
+            c.setTauPanTiltMs(tau).setTauRollMs(tau);
+        }
+        if (tauRollMs != null) {
+            c.setTauRollMs(parseMs(tauRollMs, "--tau-roll-ms"));
+        }
+        if (limitDeg != null) {
+            c.setResetLimitDeg(limitDeg);
+        }
+        c.setWarpModel(model)
                 .setIntegration(integration)
                 .setTiming(timing)
                 .setImuDelayUs(Math.round(imuDelayMs * 1000))
@@ -95,6 +107,23 @@ public final class StabilizerOptions {
             c.setBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
         }
         return c;
+    }
+
+    /** The mode asked for, else the batch default of the core. */
+    public StabilizationMode mode() {
+        return mode != null ? mode : StabilizationMode.BATCH_DEFAULT;
+    }
+
+    /**
+     * Where the camera and bias of {@link #toConfig} come from: the user's options, a still segment of
+     * the recording (--calibrate-from), or the defaults; the header's lens lines are shown as hints.
+     */
+    public CameraProvenance provenance(String headerText) {
+        ParameterSource focal = focalMm != null || fxPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
+        ParameterSource centre = cxPx != null || cyPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
+        ParameterSource bias = biasDegPerS != null ? ParameterSource.USER
+                : calibrateFrom != null ? ParameterSource.ESTIMATED : ParameterSource.DEFAULT;
+        return new CameraProvenance(focal, centre, bias, CameraProvenance.lensHints(headerText));
     }
 
     /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */

@@ -12,7 +12,7 @@ import io.github.imusteadicam.core.warp.WarpModel;
  * Every setting of the stabilizer, validated as it is set. A {@link Stabilizer} takes a copy, so a
  * config can be edited and handed over again with {@link Stabilizer#configure}.
  * Defaults are the exact pipeline: ROTATION warp, QUATERNION integration, per-event interpolation,
- * rounding to the nearest pixel.
+ * rounding to the nearest pixel; time constants and reset limit of {@link StabilizationMode#BATCH_DEFAULT}.
  */
 public final class StabilizerConfig {
     private CameraGeometry camera;
@@ -21,9 +21,9 @@ public final class StabilizerConfig {
     private EventTiming timing = EventTiming.INTERPOLATED;
     private Rounding rounding = Rounding.NEAREST;
     private OffArrayPolicy offArrayPolicy = OffArrayPolicy.DROP;
-    private double tauPanTiltMs = 1000;
-    private double tauRollMs = 1000;
-    private double resetLimitDeg = 30;
+    private double tauPanTiltMs = StabilizationMode.BATCH_DEFAULT.tauMs();
+    private double tauRollMs = StabilizationMode.BATCH_DEFAULT.tauMs();
+    private double resetLimitDeg = StabilizationMode.BATCH_DEFAULT.resetLimitDeg();
     private long imuDelayUs;
     private AxisMapping axisMapping = AxisMapping.IDENTITY;
     private final double[] biasDegPerS = new double[3];

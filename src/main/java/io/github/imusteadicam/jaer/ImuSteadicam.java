@@ -4,6 +4,7 @@ import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.CameraProvenance;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.Homography;
@@ -348,7 +349,16 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public String getStatus() {
         PacketStabilizer e = engine;
         // The counts are read from the filtering thread's engine as they are: fine for a status line.
-        return stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        if (!stabilizing || e == null) {
+            return stateText;
+        }
+        double[] b = e.stabilizer().biasDegPerS();
+        boolean calibrated = b[0] != 0 || b[1] != 0 || b[2] != 0;
+        CameraProvenance sources;
+        synchronized (settings) {
+            sources = settings.provenance(calibrated);
+        }
+        return "stabilizing: " + e.summary() + "; " + sources.describe(e.stabilizer().config(), chip.getPixelWidthUm());
     }
 
     // ---- GUI properties ---------------------------------------------------------------------------

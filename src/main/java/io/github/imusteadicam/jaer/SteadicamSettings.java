@@ -1,7 +1,10 @@
 package io.github.imusteadicam.jaer;
 
+import io.github.imusteadicam.core.StabilizationMode;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
@@ -49,10 +52,11 @@ public final class SteadicamSettings {
         RANGES = Collections.unmodifiableMap(m);
     }
 
-    public float tauPanTiltMs = 1000;
-    public float tauRollMs = 1000;
-    public float resetLimitDeg = 30;
-    public float lensFocalLengthMm = 6.0f; // the paper's lens and jAER Steadicam's default
+    // the live view's mode and the one default lens, both from the core
+    public float tauPanTiltMs = (float) StabilizationMode.VIEWER_DEFAULT.tauMs();
+    public float tauRollMs = (float) StabilizationMode.VIEWER_DEFAULT.tauMs();
+    public float resetLimitDeg = (float) StabilizationMode.VIEWER_DEFAULT.resetLimitDeg();
+    public float lensFocalLengthMm = (float) CameraGeometry.DEFAULT_FOCAL_LENGTH_MM;
     public WarpModel warpModel = WarpModel.ROTATION;
     public IntegrationMethod integration = IntegrationMethod.QUATERNION;
     public float imuTimeOffsetMs = 0;
@@ -111,6 +115,17 @@ public final class SteadicamSettings {
     /** jAER has no infinity in a text field: 0 ms means "no high-pass" (the transform never relaxes). */
     static double tauOrOff(float ms) {
         return ms <= 0 ? Double.POSITIVE_INFINITY : ms;
+    }
+
+    /**
+     * Where the camera and bias these settings make come from: the lens is the user's once it differs
+     * from the core's default; the bias is estimated once a still capture (CalibrateGyro) stored one.
+     */
+    public CameraProvenance provenance(boolean biasCalibrated) {
+        ParameterSource focal = lensFocalLengthMm == (float) CameraGeometry.DEFAULT_FOCAL_LENGTH_MM
+                ? ParameterSource.DEFAULT : ParameterSource.USER;
+        return new CameraProvenance(focal, ParameterSource.DEFAULT,
+                biasCalibrated ? ParameterSource.ESTIMATED : ParameterSource.DEFAULT, java.util.List.of());
     }
 
     public long bufferLimitUs() {

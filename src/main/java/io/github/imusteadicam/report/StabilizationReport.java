@@ -43,9 +43,10 @@ public final class StabilizationReport {
      * @param blackBackground black instead of white background
      * @param offArrayPolicy the policy the user asked for (recorded in metrics.json; the report itself flags)
      * @param holdBack whether events were held back for interpolation
+     * @param cameraSources focal length, centre and bias with where each came from ({@code CameraProvenance.toMap}), or null
      */
     public record Settings(long imageWindowUs, Long atUs, long metricsWindowUs, int scale, boolean blackBackground,
-            String offArrayPolicy, boolean holdBack) {}
+            String offArrayPolicy, boolean holdBack, Map<String, Object> cameraSources) {}
 
     /** One image: where it is, its window, and the sharpness gain inside that window. */
     public record Image(String name, Path file, double fromS, double toS, double gain, int rawEvents, int stabilizedEvents) {}
@@ -245,6 +246,9 @@ public final class StabilizationReport {
         m.put("sensor", r.info.sensor());
         m.put("events", r.events);
         m.put("truncatedAtEventLimit", r.truncated);
+        if (s.cameraSources() != null) {
+            m.put("camera", s.cameraSources());
+        }
         Map<String, Object> sg = new LinkedHashMap<>();
         sg.put("windowMs", s.metricsWindowUs() / 1e3);
         sg.put("windows", q.windows());

@@ -11,6 +11,14 @@ package io.github.imusteadicam.core.camera;
  * within 1e-5 relative of fx for any real lens.
  */
 public final class CameraGeometry {
+    /**
+     * The focal length assumed when nothing better is known (no calibration file, no estimate, no user
+     * setting), mm: the sharpest S_G at 300 ms on the shared DAVIS240C recording among 3.5-6 mm with no
+     * high-pass, the lens its header names for another filter, and fewer events off the array than longer
+     * lenses (docs/metrics.md).
+     */
+    public static final double DEFAULT_FOCAL_LENGTH_MM = 4.5;
+
     private final int widthPx;
     private final int heightPx;
     private final double fxPx;
