@@ -39,6 +39,12 @@ final class FileContents {
      * fewer events (dropped off-array), so it gets two sentinel events far off the canvas at the raw
      * recording's first and last timestamps: they fix its windows to the same grid and are never drawn.
      */
+    /** Mean S_G over windows of {@code windowUs} from the file's first event, as ../shared/tools/sharpness.py takes it. */
+    static double meanGaussianSharpness(FileContents f, long windowUs, int widthPx, int heightPx) {
+        TimeWindows w = TimeWindows.of(f.events.timestampUs, f.events.size, windowUs);
+        return new GaussianSharpness(widthPx, heightPx).compute(w, f.events.xPx, f.events.yPx).mean();
+    }
+
     static double gaussianGain(FileContents raw, FileContents out, int widthPx, int heightPx) {
         int n = raw.events.size;
         TimeWindows wr = TimeWindows.of(raw.events.timestampUs, n, 10_000);

@@ -76,6 +76,36 @@ class StabilizeTranslBoxesTest {
         assertTrue(g243 > 1.0, "S_G gain " + g243);
     }
 
+    /**
+     * The batch default (LOCK mode, 4.5 mm) reaches the targets of docs/metrics.md in our own S_G, computed
+     * the way ../shared/tools/sharpness.py does (each file's windows from its first event, gain = ratio of
+     * the mean S_G): measured 1.055 / 1.115 / 1.386 at 30 / 100 / 300 ms with 2.44 % of the events lost
+     * (sharpness.py: 1.055 / 1.117 / 1.394).
+     */
+    @Test
+    void batchDefaultReachesTheSharpnessTargets(@TempDir Path dir) throws Exception {
+        Path out = dir.resolve("defaults.aedat");
+        CliRun r = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", out.toString());
+        assertEquals(0, r.exitCode(), r.toString());
+        assertTrue(r.out().contains("mode    LOCK"), r.out());
+        assertTrue(r.out().contains("focal length 243.2 px (4.50 mm at 18.5 um): default"), r.out());
+        assertTrue(r.out().contains("header hints (not applied): Steadicam.lensFocalLengthMm = 12.0, ImuFlow.lensFocalLengthMm = 4.5"),
+                r.out());
+        FileContents back = FileContents.read(out);
+        double[] gain = new double[3];
+        long[] windowsUs = {30_000, 100_000, 300_000};
+        for (int k = 0; k < 3; k++) {
+            gain[k] = FileContents.meanGaussianSharpness(back, windowsUs[k], 240, 180)
+                    / FileContents.meanGaussianSharpness(raw, windowsUs[k], 240, 180);
+        }
+        double lost = 1 - (double) back.events.size / raw.events.size;
+        System.out.printf(Locale.ROOT, "translBoxes batch defaults: S_G gain %.4f / %.4f / %.4f at 30 / 100 / 300 ms, %.2f %% lost%n",
+                gain[0], gain[1], gain[2], 100 * lost);
+        assertTrue(gain[1] >= 1.10, "S_G gain at 100 ms " + gain[1]);
+        assertTrue(gain[2] >= 1.38, "S_G gain at 300 ms " + gain[2]);
+        assertTrue(lost <= 0.025, "events lost " + lost);
+    }
+
     @Test
     void calibratingOnThePanningStartIsRefused() throws Exception {
         Path out = tmp.resolve("cal.aedat");
