@@ -19,7 +19,6 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import java.util.function.Function;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -128,7 +127,6 @@ public final class StabilizeCommand implements Callable<Integer> {
         }
         boolean showBar = !quiet && (progress || !json && System.console() != null);
         JsonSummary summaryJson = new JsonSummary("stabilize");
-        Function<RecordingInfo, StabilizerConfig> configFor = this::configFor;
         io.github.imusteadicam.core.calibration.MotionCalibrator.Settings autoCalibration = autoCalibrate
                 ? stabilizer.calibrationSettings(spec.commandLine().getParseResult()) : null;
         io.github.imusteadicam.batch.RunProvenance provenance = stabilizer.provenance(spec);
@@ -140,7 +138,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             List<Future<StabilizationSummary>> futures = new ArrayList<>();
             for (int i = 0; i < inputs.size(); i++) {
                 final int k = i;
-                FileStabilization.Settings s = new FileStabilization.Settings(format, configFor, segment,
+                FileStabilization.Settings s = new FileStabilization.Settings(format, info -> configFor(inputs.get(k), info), segment,
                         passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), repair.readerOptions(),
                         autoCalibration, provenance, cropUs());
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
@@ -174,6 +172,7 @@ public final class StabilizeCommand implements Callable<Integer> {
             String calibration = stabilizer.calibrationSummary();
             for (StabilizationSummary s : done) {
                 out.print(SummaryText.of(s, stats));
+                out.print(cameraLines.getOrDefault(s.input(), ""));
                 if (calibration != null) {
                     out.println("  camera  " + calibration);
                 }
@@ -200,9 +199,18 @@ public final class StabilizeCommand implements Callable<Integer> {
         return new Long[] {fromS == null ? null : Math.round(fromS * 1e6), toS == null ? null : Math.round(toS * 1e6)};
     }
 
-    private StabilizerConfig configFor(RecordingInfo info) {
+
+    /** The camera line of each input, by input path (made when its configuration is). */
+    private final java.util.Map<Path, String> cameraLines = new java.util.concurrent.ConcurrentHashMap<>();
+
+    private StabilizerConfig configFor(Path in, RecordingInfo info) {
         double pitch = StabilizerOptions.pitchForSize(info.widthPx(), info.heightPx());
-        return stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+        StabilizerConfig c = stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+        cameraLines.put(in, "  camera  " + stabilizer.provenance(info.headerText()).describe(c, pitch) + System.lineSeparator()
+                + String.format(Locale.ROOT, "  mode    %s (tau %s ms, reset at %.0f deg)%n", stabilizer.mode(),
+                        Double.isInfinite(c.tauPanTiltMs()) ? "inf" : String.format(Locale.ROOT, "%.0f", c.tauPanTiltMs()),
+                        c.resetLimitDeg()));
+        return c;
     }
 
     /** Sum of the peak usages of the heap pools: an upper bound of the peak heap in use. */

@@ -1,9 +1,12 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.RunProvenance;
+import io.github.imusteadicam.core.StabilizationMode;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
@@ -25,19 +28,22 @@ import picocli.CommandLine.Spec;
 
 /** The stabilizer's parameters as command-line options, shared by every command that stabilizes. */
 public final class StabilizerOptions {
-    @Option(names = "--tau-ms", description = "high-pass time constant for pan and tilt, ms; 'inf' = off (default: ${DEFAULT-VALUE})",
-            defaultValue = "1000")
+    @Option(names = "--mode", description = "LOCK: the view stays on the scene (no high-pass, reset at 15 deg; the default); "
+            + "FOLLOW: the view follows deliberate pans (high-pass tau 2500 ms, reset at 30 deg)")
+    StabilizationMode mode;
+
+    @Option(names = "--tau-ms", description = "high-pass time constant for pan and tilt, ms; 'inf' = off (default: the mode's)")
     String tauMs;
 
     @Option(names = "--tau-roll-ms", description = "high-pass time constant for roll, ms; 'inf' = off (default: same as --tau-ms)")
     String tauRollMs;
 
-    @Option(names = "--limit-deg", description = "saccade reset limit, degrees (default: ${DEFAULT-VALUE})", defaultValue = "30")
-    double limitDeg;
+    @Option(names = "--limit-deg", description = "saccade reset limit, degrees (default: the mode's)")
+    Double limitDeg;
 
-    @Option(names = "--focal-mm", description = "lens focal length, mm; pixel pitch from the sensor (default: ${DEFAULT-VALUE})",
-            defaultValue = "4.5")
-    double focalMm;
+    @Option(names = "--focal-mm", description = "lens focal length, mm; pixel pitch from the sensor (default: "
+            + CameraGeometry.DEFAULT_FOCAL_LENGTH_MM + ")")
+    Double focalMm;
 
     @Option(names = "--fx", description = "focal length x in pixels (overrides --focal-mm)")
     Double fxPx;
@@ -156,20 +162,26 @@ public final class StabilizerOptions {
 
     /** The configuration for a sensor of this size and pitch whose gyro axes the reader reports. */
     public StabilizerConfig toConfig(int widthPx, int heightPx, double pixelPitchUm, AxisMapping sourceAxes) {
-        CameraGeometry cam = CameraGeometry.fromLens(widthPx, heightPx, pixelPitchUm, focalMm);
+        CameraGeometry cam = CameraGeometry.fromLens(widthPx, heightPx, pixelPitchUm,
+                focalMm != null ? focalMm : CameraGeometry.DEFAULT_FOCAL_LENGTH_MM);
         if (fxPx != null) {
             cam = cam.withFocalLengths(fxPx, fyPx != null ? fyPx : fxPx);
         }
         if (cxPx != null || cyPx != null) {
             cam = cam.withPrincipalPoint(cxPx != null ? cxPx : cam.cxPx(), cyPx != null ? cyPx : cam.cyPx());
         }
-        double tau = parseMs(tauMs, "--tau-ms");
-        double tauRoll = tauRollMs == null ? tau : parseMs(tauRollMs, "--tau-roll-ms");
-        StabilizerConfig c = new StabilizerConfig(cam)
-                .setTauPanTiltMs(tau)
-                .setTauRollMs(tauRoll)
-                .setResetLimitDeg(limitDeg)
-                .setWarpModel(model)
+        StabilizerConfig c = mode().applyTo(new StabilizerConfig(cam));
+        if (tauMs != null) {
+            double tau = parseMs(tauMs, "--tau-ms");
+            c.setTauPanTiltMs(tau).setTauRollMs(tau);
+        }
+        if (tauRollMs != null) {
+            c.setTauRollMs(parseMs(tauRollMs, "--tau-roll-ms"));
+        }
+        if (limitDeg != null) {
+            c.setResetLimitDeg(limitDeg);
+        }
+        c.setWarpModel(model)
                 .setIntegration(integration)
                 .setTiming(timing)
                 .setImuDelayUs(Math.round(imuDelayMs * 1000))
@@ -212,14 +224,18 @@ public final class StabilizerOptions {
     public RunProvenance provenance(CommandLine.Model.CommandSpec spec) {
         CommandLine.ParseResult pr = spec.commandLine().getParseResult();
         RunProvenance p = RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs());
-        if (pr.hasMatchedOption("--fx") || pr.hasMatchedOption("--fy")) {
+        if (calibrationFile != null) {
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
+        } else if (pr.hasMatchedOption("--fx") || pr.hasMatchedOption("--fy")) {
             p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--fx/--fy");
         } else if (pr.hasMatchedOption("--focal-mm")) {
             p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--focal-mm " + focalMm);
         } else {
-            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, focalMm + " mm lens");
+            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, CameraGeometry.DEFAULT_FOCAL_LENGTH_MM + " mm lens");
         }
-        if (pr.hasMatchedOption("--cx") || pr.hasMatchedOption("--cy")) {
+        if (calibrationFile != null) {
+            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
+        } else if (pr.hasMatchedOption("--cx") || pr.hasMatchedOption("--cy")) {
             p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.USER, "--cx/--cy");
         } else {
             p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.DEFAULT, "array centre");
@@ -234,6 +250,29 @@ public final class StabilizerOptions {
         p.source(RunProvenance.Parameter.AXES, axes != null ? ParameterSource.USER : ParameterSource.DEFAULT,
                 axes != null ? "--axes" : "for the file format");
         return p;
+    }
+
+    /** The mode asked for, else the batch default of the core. */
+    public StabilizationMode mode() {
+        return mode != null ? mode : StabilizationMode.BATCH_DEFAULT;
+    }
+
+    /**
+     * Where the camera and bias of {@link #toConfig} come from: the user's options, a still segment of
+     * the recording (--calibrate-from), or the defaults; the header's lens lines are shown as hints.
+     */
+    public CameraProvenance provenance(String headerText) {
+        // a calibration file sets the intrinsics (options that would clash are refused), and the bias when it has one
+        boolean fromFile = calibration != null;
+        boolean biasFromFile = fromFile && calibration.calibration().parameters()
+                .contains(io.github.imusteadicam.core.calibration.CameraCalibration.Parameter.GYRO_BIAS);
+        ParameterSource focal = fromFile ? ParameterSource.CALIBRATION_FILE
+                : focalMm != null || fxPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
+        ParameterSource centre = fromFile ? ParameterSource.CALIBRATION_FILE
+                : cxPx != null || cyPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
+        ParameterSource bias = biasFromFile ? ParameterSource.CALIBRATION_FILE : biasDegPerS != null ? ParameterSource.USER
+                : calibrateFrom != null ? ParameterSource.ESTIMATED : ParameterSource.DEFAULT;
+        return new CameraProvenance(focal, centre, bias, CameraProvenance.lensHints(headerText));
     }
 
     /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */

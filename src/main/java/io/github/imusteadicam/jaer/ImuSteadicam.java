@@ -4,6 +4,7 @@ import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.CameraProvenance;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.Homography;
@@ -544,7 +545,18 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public String getStatus() {
         PacketStabilizer e = engine;
         // The counts are read from the filtering thread's engine as they are: fine for a status line.
-        String status = stabilizing && e != null ? "stabilizing: " + e.summary() : stateText;
+        String status;
+        if (!stabilizing || e == null) {
+            status = stateText;
+        } else {
+            double[] b = e.stabilizer().biasDegPerS();
+            boolean calibrated = b[0] != 0 || b[1] != 0 || b[2] != 0;
+            CameraProvenance sources;
+            synchronized (settings) {
+                sources = settings.provenance(calibrated);
+            }
+            status = "stabilizing: " + e.summary() + "; " + sources.describe(e.stabilizer().config(), chip.getPixelWidthUm());
+        }
         long n = faults.get();
         return n == 0 ? status : status + String.format(Locale.ROOT, "; %,d internal error%s, packets passed unchanged "
                 + "(last: %s; see the log)", n, n == 1 ? "" : "s", lastFault);
