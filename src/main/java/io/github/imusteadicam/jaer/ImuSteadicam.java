@@ -3,13 +3,19 @@ package io.github.imusteadicam.jaer;
 import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.calibration.CameraCalibration;
+import io.github.imusteadicam.core.calibration.MotionCalibration;
+import io.github.imusteadicam.core.calibration.ParameterEstimate;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.Homography;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;
+import java.io.IOException;
+import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.function.Consumer;
@@ -51,6 +57,11 @@ import net.sf.jaer.graphics.FrameAnnotater;
         + " the progress and the result; if the camera moved, the calibration is refused with the measured motion. The"
         + " offset is stored with the chip's preferences; the <i>Defaults</i> button keeps it, <i>Erase Calibration</i>"
         + " forgets it.</li>"
+        + "<li>Or calibrate from motion, with no still part needed: press <i>Calibrate From Motion</i> and move the camera"
+        + " (pan, tilt and roll over a textured scene) for <i>motionCalibrationSeconds</i>. The gyro bias, the IMU delay"
+        + " and, where the motion shows them, the focal length and centre are estimated in the background, applied only"
+        + " if they sharpen the view, and stored. A DV calibration file (dv-processing's JSON or DV's XML) can be loaded"
+        + " instead with <i>Load Calibration File</i>.</li>"
         + "<li>Move the camera: the red rectangle is the camera's current view in the stabilized image. It relaxes back"
         + " to the live view with <i>tauPanTiltMs</i> and <i>tauRollMs</i> and jumps back when an angle exceeds"
         + " <i>resetLimitDeg</i>; <i>Reset Transform</i> does it at once.</li></ol>"
@@ -83,6 +94,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     private int engineSizeY;
     private boolean calibrationRunning;
     private String calibrationText = "not calibrated";
+    /** The camera calibration over the settings (file or motion estimate); outside Defaults. */
+    private final CameraCalibrationInForce cameraCalibration;
+    /** The calibration file's path as the GUI shows it (the calibration itself is in {@link #cameraCalibration}). */
+    private volatile String calibrationFile = "";
+    private volatile float motionCalibrationSeconds;
     private String lastLoggedState = "";
 
     /** The state's sentence, made once per change of state (formatting it per packet cost ns per event). */
@@ -116,6 +132,16 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             calibrationText = String.format(Locale.ROOT, "stored gyro bias (%.3f, %.3f, %.3f) deg/s",
                     storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]);
         }
+        motionCalibrationSeconds = getFloat("motionCalibrationSeconds", 5f);
+        cameraCalibration = new CameraCalibrationInForce(getPrefs(), prefsKeyHeader());
+        String forgotten = cameraCalibration.restore();
+        if (forgotten != null) {
+            calibrationText = forgotten;
+            log.warning("ImuSteadicam: " + forgotten);
+        } else if (cameraCalibration.describe() != null) {
+            calibrationText = cameraCalibration.describe();
+            calibrationFile = cameraCalibration.fileInForce();
+        }
 
         tooltip(G_LENS, "lensFocalLengthMm", "focal length of the lens in mm; the pixel pitch comes from the chip "
                 + "(DAVIS240/346: 18.5 um). Wrong values leave a residual motion proportional to the rotation.");
@@ -143,8 +169,15 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         tooltip(G_CALIBRATION, "calibrationSamples", "number of gyro samples averaged by Calibrate Gyro (1000 = 1 s at 1 kHz)");
         tooltip(G_CALIBRATION, "calibrateGyro", "hold the camera still and press: measures the gyro zero-rate offset over "
                 + "calibrationSamples samples, refused with a message if the camera moved; stored in the preferences");
-        tooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero). The Defaults button keeps "
-                + "the calibration: it is a measurement of this camera, not a setting");
+        tooltip(G_CALIBRATION, "eraseCalibration", "forget the gyro offset (set it to zero) and the camera calibration "
+                + "(file or motion estimate). The Defaults button keeps both: they are measurements of this camera, not settings");
+        tooltip(G_CALIBRATION, "calibrateFromMotion", "press, then move the camera (pan, tilt and roll over a textured "
+                + "scene) for motionCalibrationSeconds: estimates the gyro bias, the IMU delay and, where the motion shows "
+                + "them, the focal length and centre, in the background; applied and stored only if the view gets sharper");
+        tooltip(G_CALIBRATION, "motionCalibrationSeconds", "how long Calibrate From Motion collects events and IMU, s");
+        tooltip(G_CALIBRATION, "loadCalibrationFile", "choose a DV camera calibration (dv-processing JSON or DV XML): its "
+                + "intrinsics, lens distortion, IMU rotation, gyro bias and IMU delay replace the lens settings");
+        tooltip(G_CALIBRATION, "calibrationFile", "the DV calibration file in force (set a path to load one; empty: none)");
         tooltip(G_DISPLAY, PanelStatusField.PROPERTY, "what the filter is doing: stabilizing with counts, waiting for IMU, or "
                 + "passing events through and why (read-only; the full text is in this field's own tooltip)");
         tooltip(G_DISPLAY, "showOverlay", "draw the current transform (red rectangle: the camera's view in the stabilized "
@@ -332,6 +365,18 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (w <= 0 || h <= 0) {
             return false;
         }
+        configureEngine(w, h);
+        Consumer<PacketStabilizer> c;
+        while ((c = commands.poll()) != null) {
+            c.accept(engine);
+        }
+        configureEngine(w, h); // a command may have changed the configuration: in force from this packet on
+        maybeAddListeners(chip);
+        return true;
+    }
+
+    /** Builds the engine, or reconfigures it when a setting, the calibration or the chip's size changed. */
+    private void configureEngine(int w, int h) {
         if (engine == null || coreDirty || w != engineSizeX || h != engineSizeY) {
             coreDirty = false;
             SteadicamSettings s;
@@ -341,7 +386,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             CameraGeometry camera = s.camera(w, h, pitchUm(chip.getPixelWidthUm()), pitchUm(chip.getPixelHeightUm()));
             double[] bias = engine != null ? engine.stabilizer().biasDegPerS()
                     : new double[] {storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]};
-            StabilizerConfig config = s.toConfig(camera, bias);
+            StabilizerConfig config = cameraCalibration.applyTo(s.toConfig(camera, bias));
+            String mismatch = cameraCalibration.mismatch(w, h);
+            if (mismatch != null) {
+                calibrationText = "camera calibration not used: " + mismatch;
+            }
             if (engine == null) {
                 engine = new PacketStabilizer(new Stabilizer(config));
             } else {
@@ -360,12 +409,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             engine.setChip(h, chip.getEventExtractor());
             engine.setPolicies(s.offArrayPolicy, s.lateEvents, s.bufferLimitUs());
         }
-        Consumer<PacketStabilizer> c;
-        while ((c = commands.poll()) != null) {
-            c.accept(engine);
-        }
-        maybeAddListeners(chip);
-        return true;
     }
 
     /** jAER's plain AEChip reports 10 um; a zero or negative pitch would make no camera. */
@@ -389,6 +432,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
                 }
             }
         }
+        pollMotionCalibration();
         String state = engine.presence.noImu() ? "noImu" : stab.hasImu() ? "stabilizing" : "waiting";
         if (!state.equals(lastLoggedState)) {
             lastLoggedState = state;
@@ -406,11 +450,77 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         // Only a copy of the transform here: the overlay's geometry is made when it is drawn.
         double[] h = new double[9];
         stab.currentTransform(h);
+        MotionCalibrationRun run = engine.motionRun;
         String cal = stab.isCalibrating()
                 ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)", 100 * stab.calibrationProgress())
-                : calibrationText;
+                : run != null ? run.text() : calibrationText;
         overlayInputs = new OverlayInputs(h, engineSizeX, engineSizeY,
                 stabilizing ? "IMU Steadicam: stabilizing" : "IMU Steadicam: " + text, cal, stabilizing);
+    }
+
+    /** Hands a finished CalibrateFromMotion's result over: applied and stored when it sharpens the view. */
+    private void pollMotionCalibration() {
+        MotionCalibrationRun run = engine.motionRun;
+        if (run == null) {
+            return;
+        }
+        MotionCalibration m;
+        try {
+            m = run.poll();
+        } catch (IllegalStateException e) {
+            engine.motionRun = null;
+            calibrationText = "calibration from motion failed: " + e.getMessage();
+            log.log(Level.WARNING, "ImuSteadicam: " + calibrationText, e.getCause());
+            return;
+        }
+        if (m == null) {
+            return;
+        }
+        engine.motionRun = null;
+        if (!m.ok()) {
+            calibrationText = "calibration from motion: " + m.message() + "; nothing changed";
+            log.warning("ImuSteadicam: " + calibrationText);
+            return;
+        }
+        StringBuilder b = new StringBuilder();
+        for (ParameterEstimate e : m.estimates()) {
+            b.append("; ").append(e.describe());
+        }
+        if (!(m.contrastGain() > 1.0)) {
+            calibrationText = String.format(Locale.ROOT, "calibration from motion not applied: it does not sharpen the view "
+                    + "(S_G x%.3f)%s", m.contrastGain(), b);
+            log.warning("ImuSteadicam: " + calibrationText);
+            return;
+        }
+        CameraCalibration c = m.toCameraCalibration(run.start().axisMapping(), CameraCalibrationInForce.SOURCE_AXES, run.start());
+        putInForce(c, ParameterSource.ESTIMATED, "Calibrate From Motion at " + java.time.LocalDateTime.now()
+                .withNano(0).toString().replace('T', ' '));
+        calibrationText = String.format(Locale.ROOT, "calibrated from motion (S_G x%.3f)%s", m.contrastGain(), b);
+        log.info("ImuSteadicam: " + calibrationText);
+    }
+
+    /** Puts a camera calibration in force (filtering thread): its bias becomes the stored bias. */
+    private void putInForce(CameraCalibration c, ParameterSource source, String from) {
+        cameraCalibration.activate(c, source, from);
+        double[] bias = cameraCalibration.gyroBiasDegPerS();
+        if (bias != null) {
+            engine.stabilizer().setBiasDegPerS(bias[0], bias[1], bias[2]);
+            storeBias(bias);
+        }
+        coreDirty = true;
+    }
+
+    /** Loads a DV calibration file (filtering thread); a file that cannot be used is refused with the reason. */
+    private void loadCalibrationFile(String file) {
+        try {
+            CameraCalibration c = CameraCalibrationInForce.read(Path.of(file), engineSizeX, engineSizeY);
+            putInForce(c, ParameterSource.CALIBRATION_FILE, file);
+            calibrationText = cameraCalibration.describe();
+            log.info("ImuSteadicam: " + calibrationText + " from " + file);
+        } catch (IOException | RuntimeException e) {
+            calibrationText = "calibration file refused: " + e.getMessage();
+            log.warning("ImuSteadicam: " + calibrationText);
+        }
     }
 
     private void storeBias(double[] b) {
@@ -448,6 +558,12 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         float ax = (float) (p[0] + 0.5);
         float ay = (float) (h - 0.5 - p[1]);
         return new OverlaySnapshot(cx, cy, mx, my, ax, ay, new String[] {in.firstLine(), in.calibrationLine()}, in.stabilizing());
+    }
+
+    /** The calibration line of the overlay and status (for tests). */
+    String calibrationText() {
+        MotionCalibrationRun run = engine == null ? null : engine.motionRun;
+        return run != null ? run.text() : calibrationText;
     }
 
     /** The packet engine (filtering thread; for tests). */
@@ -722,13 +838,83 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         });
     }
 
+    /** Collects motionCalibrationSeconds of events and IMU while the user moves the camera, then estimates in the background. */
+    @Preferred
+    public void doCalibrateFromMotion() {
+        double seconds = getMotionCalibrationSeconds();
+        commands.add(e -> {
+            if (e.motionRun != null) {
+                e.motionRun.cancel();
+            }
+            e.motionRun = new MotionCalibrationRun(e.stabilizer().config(), seconds);
+            calibrationText = e.motionRun.text();
+        });
+    }
+
+    /** Opens a file chooser for a DV calibration file (dv-processing JSON, DV XML). */
+    public void doLoadCalibrationFile() {
+        if (java.awt.GraphicsEnvironment.isHeadless()) {
+            log.warning("ImuSteadicam: no display for a file chooser; set calibrationFile to the file's path");
+            return;
+        }
+        javax.swing.SwingUtilities.invokeLater(() -> {
+            javax.swing.JFileChooser fc = new javax.swing.JFileChooser(calibrationFile.isEmpty() ? null
+                    : Path.of(calibrationFile).toAbsolutePath().getParent().toFile());
+            fc.setDialogTitle("DV camera calibration (JSON or XML)");
+            fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("DV calibration (.json, .xml)", "json", "xml"));
+            if (fc.showOpenDialog(null) == javax.swing.JFileChooser.APPROVE_OPTION) {
+                setCalibrationFile(fc.getSelectedFile().getPath());
+            }
+        });
+    }
+
+    public String getCalibrationFile() {
+        return calibrationFile;
+    }
+
+    /** Loads the DV calibration file at this path (on the filtering thread, at the next packet); empty forgets it. */
+    public void setCalibrationFile(String file) {
+        String old = calibrationFile;
+        String now = file == null ? "" : file.strip();
+        calibrationFile = now;
+        if (now.isEmpty()) {
+            commands.add(e -> {
+                cameraCalibration.clear();
+                coreDirty = true;
+                calibrationText = "camera calibration forgotten: the lens settings apply";
+            });
+        } else {
+            commands.add(e -> loadCalibrationFile(now));
+        }
+        getSupport().firePropertyChange("calibrationFile", old, now);
+    }
+
+    public float getMotionCalibrationSeconds() {
+        return motionCalibrationSeconds;
+    }
+
+    public void setMotionCalibrationSeconds(float seconds) {
+        float old = motionCalibrationSeconds;
+        float v = Float.isFinite(seconds) ? Math.max(1f, Math.min(10f, seconds)) : old;
+        motionCalibrationSeconds = v;
+        putFloat("motionCalibrationSeconds", v);
+        getSupport().firePropertyChange("motionCalibrationSeconds", old, v);
+    }
+
     public void doEraseCalibration() {
         commands.add(e -> {
+            if (e.motionRun != null) {
+                e.motionRun.cancel();
+                e.motionRun = null;
+            }
+            cameraCalibration.clear();
+            calibrationFile = "";
+            coreDirty = true;
             e.stabilizer().cancelCalibration();
             calibrationRunning = false;
             e.stabilizer().setBiasDegPerS(0, 0, 0);
             storeBias(new double[3]);
-            calibrationText = "calibration erased: gyro bias (0, 0, 0)";
+            calibrationText = "calibration erased: gyro bias (0, 0, 0), no camera calibration (the lens settings apply)";
         });
     }
 

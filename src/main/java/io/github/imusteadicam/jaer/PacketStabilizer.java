@@ -36,6 +36,8 @@ final class PacketStabilizer {
     static final int MAX_HELD_EVENTS = 1 << 20;
 
     private final Stabilizer stabilizer;
+    /** The CalibrateFromMotion in progress, fed with the packets' raw events and IMU; null when none runs. */
+    MotionCalibrationRun motionRun;
     final TimestampUnwrapper eventClock = new TimestampUnwrapper(EVENT_JUMP_US);
     final TimestampUnwrapper imuClock = new TimestampUnwrapper(IMU_JUMP_US);
     /** The IMU stream already reset for a jump: the event stream's jump in the same slice is the same one. */
@@ -141,6 +143,11 @@ final class PacketStabilizer {
             }
         }
         presence.imuSample();
+        MotionCalibrationRun run = motionRun;
+        if (run != null) {
+            run.addImuSample(s.getTimestampUs(), s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ(),
+                    s.getAccelX(), s.getAccelY(), s.getAccelZ());
+        }
         if (stabilizer.addImuSample(t, s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ())
                 && newestEventUs != Long.MIN_VALUE && t < newestEventUs - LATE_IMU_US) {
             imuArrivesLate = true;
@@ -190,6 +197,9 @@ final class PacketStabilizer {
         if (legacy) {
             addLegacyImu((ApsDvsEventPacket<?>) in);
         }
+        if (motionRun != null && motionRun.collecting()) {
+            collectForCalibration(in, legacy);
+        }
         try {
             boolean buffer = latePolicy == LateEventPolicy.BUFFER
                     || (latePolicy == LateEventPolicy.AUTO && imuArrivesLate);
@@ -199,6 +209,16 @@ final class PacketStabilizer {
             return inPlace(in, legacy);
         } finally {
             imuJumpedFirst = false;
+        }
+    }
+
+    /** Hands the packet's DVS events, as they came (core pixels, raw times), to the running CalibrateFromMotion. */
+    private void collectForCalibration(EventPacket<? extends BasicEvent> in, boolean legacy) {
+        final BasicEvent[] el = in.getElementData();
+        final int size = in.getSize();
+        for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
+            BasicEvent e = el[i];
+            motionRun.addEvent(e.timestamp, e.x, sizeYm1 - e.y);
         }
     }
 

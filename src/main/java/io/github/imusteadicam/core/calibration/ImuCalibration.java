@@ -92,6 +92,38 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
         return AxisMapping.ofRotation("CALIBRATION", m);
     }
 
+    /**
+     * The IMU-to-camera rotation (DV's axes) that {@link #axisMappingFor} turns back into {@code used} for
+     * gyro triples in {@code sourceAxes}: used M_source^T DV. What an estimate made with mapping {@code used}
+     * on data in {@code sourceAxes} writes, so that DV and this project read the same mapping from it.
+     */
+    public static double[] rotationFor(AxisMapping used, AxisMapping sourceAxes) {
+        double[] u = used.matrix();
+        double[] src = sourceAxes.matrix();
+        double[] dv = DV_AXES.matrix();
+        double[] uSrcT = new double[9];
+        double[] r = new double[9];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double s = 0;
+                for (int k = 0; k < 3; k++) {
+                    s += u[3 * i + k] * src[3 * j + k]; // used M_source^T
+                }
+                uSrcT[3 * i + j] = s;
+            }
+        }
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double s = 0;
+                for (int k = 0; k < 3; k++) {
+                    s += uSrcT[3 * i + k] * dv[3 * k + j];
+                }
+                r[3 * i + j] = s;
+            }
+        }
+        return r;
+    }
+
     @Override
     public boolean equals(Object o) {
         return o instanceof ImuCalibration other && Arrays.equals(rotationImuToCamera, other.rotationImuToCamera)

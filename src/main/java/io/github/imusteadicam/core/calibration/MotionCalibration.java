@@ -1,6 +1,8 @@
 package io.github.imusteadicam.core.calibration;
 
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.LensDistortion;
+import io.github.imusteadicam.core.imu.AxisMapping;
 import java.util.List;
 
 /**
@@ -39,5 +41,24 @@ public record MotionCalibration(boolean ok, String message, List<ParameterEstima
     /** {@code base} with the estimated parameters in force (base itself, copied, when not ok). */
     public StabilizerConfig applyTo(StabilizerConfig base) {
         return ok ? estimated.applyTo(base) : base.copy();
+    }
+
+    /**
+     * The estimate as a camera calibration: the intrinsics in force (estimated where identifiable), no
+     * distortion, and an IMU part with the bias and delay where they were identifiable.
+     *
+     * @param used the axis mapping the estimate was made with
+     * @param sourceAxes the uncalibrated mapping of the data's source (see {@link ImuCalibration#rotationFor})
+     */
+    public CameraCalibration toCameraCalibration(AxisMapping used, AxisMapping sourceAxes, StabilizerConfig start) {
+        StabilizerConfig c = applyTo(start);
+        boolean bias = ok && estimate(MotionCalibrator.Parameter.BIAS_X).identifiable()
+                && estimate(MotionCalibrator.Parameter.BIAS_Y).identifiable()
+                && estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable();
+        boolean delay = ok && estimate(MotionCalibrator.Parameter.IMU_DELAY).identifiable();
+        ImuCalibration imu = new ImuCalibration(ImuCalibration.rotationFor(used, sourceAxes),
+                bias ? new double[] {estimated.biasXDegPerS(), estimated.biasYDegPerS(), estimated.biasZDegPerS()} : null,
+                delay ? Math.round(estimated.imuDelayUs()) : null);
+        return CameraCalibration.of(null, c.camera(), LensDistortion.NONE).withImu(imu);
     }
 }
