@@ -133,4 +133,42 @@ class ImuSteadicamFilePlaybackIT {
         }
         assertTrue(best20 > raw20, "stabilized 20 ms windows are sharper: " + best20 + " vs " + raw20);
     }
+
+    /**
+     * The calibration routes a jAER user has, in the real viewer's playback: a DV calibration file loaded
+     * (its focal length in force), then Calibrate From Motion over the moving recording (the estimate
+     * runs in the background and ends applied, or refused with the reason).
+     */
+    @Test
+    void loadsACalibrationFileAndCalibratesFromMotion(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+        java.nio.file.Path file = dir.resolve("davis240c.json");
+        io.github.imusteadicam.io.calibration.DvCalibrationFiles.write(file, io.github.imusteadicam.core.calibration.CameraCalibration.of(
+                "DAVIS240C", new io.github.imusteadicam.core.camera.CameraGeometry(240, 180, 315, 315, 119.5, 89.5),
+                io.github.imusteadicam.core.camera.LensDistortion.NONE));
+        ImuSteadicam f = SteadicamTestChips.freshFilter(chip);
+        try {
+            f.setCalibrationFile(file.toString());
+            play(f, true);
+            System.out.println("translBoxes, calibration file: " + f.calibrationText());
+            assertEquals(315, f.engine().stabilizer().config().camera().fxPx(), 1e-9);
+            assertTrue(f.calibrationText().contains("calibration file"), f.calibrationText());
+
+            f.setMotionCalibrationSeconds(1.8f);
+            f.doCalibrateFromMotion();
+            play(f, true);
+            long deadline = System.nanoTime() + 120_000_000_000L; // a bound on a hang, not a speed check
+            while (f.calibrationText().startsWith("calibrating from motion") && System.nanoTime() < deadline) {
+                Thread.sleep(50);
+                f.filterPacket(new net.sf.jaer.event.EventPacket<>(net.sf.jaer.event.PolarityEvent.class));
+            }
+            String text = f.calibrationText();
+            System.out.println("translBoxes, Calibrate From Motion: " + text + "; bias in force "
+                    + java.util.Arrays.toString(f.engine().stabilizer().config().biasDegPerS()));
+            assertTrue(text.startsWith("calibrated from motion") || text.startsWith("calibration from motion"), text);
+            assertTrue(f.isFilterEnabled(), "the chain did not disable the filter");
+        } finally {
+            f.doEraseCalibration();
+            f.filterPacket(new net.sf.jaer.event.EventPacket<>(net.sf.jaer.event.PolarityEvent.class));
+        }
+    }
 }
