@@ -5,6 +5,7 @@ import io.github.imusteadicam.batch.RecordingCalibration;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.calibration.CalibrationParameters;
 import io.github.imusteadicam.core.calibration.CameraCalibration;
+import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.calibration.ImuCalibration;
 import io.github.imusteadicam.core.calibration.MotionCalibration;
 import io.github.imusteadicam.core.calibration.MotionCalibrator;
@@ -78,8 +79,10 @@ public final class CalibrateCommand implements Callable<Integer> {
             throw new UsageException("--seconds must be > 0 and --window-ms at least 1");
         }
         StabilizerConfig start;
+        AxisMapping sourceAxes;
         try (RecordingReader r = RecordingFiles.open(input)) {
             RecordingInfo info = r.info();
+            sourceAxes = info.gyroAxes();
             FileStabilization.checkStreams(input, info, false);
             start = stabilizer.toConfig(info.widthPx(), info.heightPx(), StabilizerOptions.pitchForSize(info.widthPx(),
                     info.heightPx()), info.gyroAxes());
@@ -91,7 +94,7 @@ public final class CalibrateCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         String wrote = null;
         if (output != null && m.ok()) {
-            DvCalibrationFiles.write(output, calibrationOf(m, r.chosen().axisMapping().matrix(), start));
+            DvCalibrationFiles.write(output, m.toCameraCalibration(r.chosen().axisMapping(), sourceAxes, start));
             wrote = output.toString();
         }
         out.print(json ? Json.write(toMap(r, wrote)) : text(r, wrote));
@@ -102,20 +105,6 @@ public final class CalibrateCommand implements Callable<Integer> {
             return ExitCodes.FAILURE;
         }
         return ExitCodes.OK;
-    }
-
-    /** The estimate as a camera calibration: intrinsics in force (estimated where identifiable), no distortion. */
-    static CameraCalibration calibrationOf(MotionCalibration m, double[] imuToCamera, StabilizerConfig start) {
-        CalibrationParameters p = m.estimated();
-        StabilizerConfig c = m.applyTo(start);
-        boolean bias = m.estimate(MotionCalibrator.Parameter.BIAS_X).identifiable()
-                && m.estimate(MotionCalibrator.Parameter.BIAS_Y).identifiable()
-                && m.estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable();
-        boolean delay = m.estimate(MotionCalibrator.Parameter.IMU_DELAY).identifiable();
-        ImuCalibration imu = new ImuCalibration(imuToCamera,
-                bias ? new double[] {p.biasXDegPerS(), p.biasYDegPerS(), p.biasZDegPerS()} : null,
-                delay ? Math.round(p.imuDelayUs()) : null);
-        return CameraCalibration.of(null, c.camera(), LensDistortion.NONE).withImu(imu);
     }
 
     private String text(RecordingCalibration.Result r, String wrote) {

@@ -464,19 +464,20 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (run == null) {
             return;
         }
-        MotionCalibration m;
+        MotionCalibrationRun.Result r;
         try {
-            m = run.poll();
+            r = run.poll();
         } catch (IllegalStateException e) {
             engine.motionRun = null;
             calibrationText = "calibration from motion failed: " + e.getMessage();
             log.log(Level.WARNING, "ImuSteadicam: " + calibrationText, e.getCause());
             return;
         }
-        if (m == null) {
+        if (r == null) {
             return;
         }
         engine.motionRun = null;
+        MotionCalibration m = r.calibration();
         if (!m.ok()) {
             calibrationText = "calibration from motion: " + m.message() + "; nothing changed";
             log.warning("ImuSteadicam: " + calibrationText);
@@ -486,16 +487,16 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         for (ParameterEstimate e : m.estimates()) {
             b.append("; ").append(e.describe());
         }
-        if (!(m.contrastGain() > 1.0)) {
-            calibrationText = String.format(Locale.ROOT, "calibration from motion not applied: it does not sharpen the view "
-                    + "(S_G x%.3f)%s", m.contrastGain(), b);
+        if (!r.sharpness().estimateNotWorse()) {
+            calibrationText = "calibration from motion not applied: it makes the view less sharp (" + r.sharpness().describe()
+                    + ")" + b;
             log.warning("ImuSteadicam: " + calibrationText);
             return;
         }
         CameraCalibration c = m.toCameraCalibration(run.start().axisMapping(), CameraCalibrationInForce.SOURCE_AXES, run.start());
         putInForce(c, ParameterSource.ESTIMATED, "Calibrate From Motion at " + java.time.LocalDateTime.now()
                 .withNano(0).toString().replace('T', ' '));
-        calibrationText = String.format(Locale.ROOT, "calibrated from motion (S_G x%.3f)%s", m.contrastGain(), b);
+        calibrationText = "calibrated from motion (" + r.sharpness().describe() + ")" + b;
         log.info("ImuSteadicam: " + calibrationText);
     }
 

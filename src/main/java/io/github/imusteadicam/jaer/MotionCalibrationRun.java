@@ -4,6 +4,7 @@ import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.calibration.CalibrationCollector;
 import io.github.imusteadicam.core.calibration.MotionCalibration;
 import io.github.imusteadicam.core.calibration.MotionCalibrator;
+import io.github.imusteadicam.core.calibration.OutputSharpness;
 import java.util.Locale;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.ExecutorService;
@@ -34,7 +35,7 @@ final class MotionCalibrationRun {
     private final StabilizerConfig start;
     private final long durationUs;
     private long newestUs = Long.MIN_VALUE;
-    private Future<MotionCalibration> future;
+    private Future<Result> future;
     private volatile double estimateProgress;
     private volatile boolean cancelled;
 
@@ -82,16 +83,24 @@ final class MotionCalibrationRun {
         newestUs = Math.max(newestUs, tUs);
     }
 
+    /** The estimate, and how sharp the collected events come out with it (null when nothing was estimated). */
+    record Result(MotionCalibration calibration, OutputSharpness sharpness) {
+    }
+
     /**
      * Hands a full collection to the background estimator; returns the result once it is there (null
      * before). Call on the filtering thread, once per packet.
      */
-    MotionCalibration poll() {
+    Result poll() {
         if (future == null) {
             if (collector.isFull()) {
                 var rec = collector.snapshot();
-                future = ESTIMATOR.submit(() -> new MotionCalibrator(MotionCalibrator.Settings.defaults())
-                        .estimate(rec, start, p -> estimateProgress = p, () -> cancelled));
+                future = ESTIMATOR.submit(() -> {
+                    MotionCalibration m = new MotionCalibrator(MotionCalibrator.Settings.defaults())
+                            .estimate(rec, start, p -> estimateProgress = p, () -> cancelled);
+                    return new Result(m, m.ok() ? OutputSharpness.measure(rec, start, m.applyTo(start),
+                            OutputSharpness.DEFAULT_WINDOWS_US) : null);
+                });
             }
             return null;
         }

@@ -45,16 +45,18 @@ public record MotionCalibration(boolean ok, String message, List<ParameterEstima
 
     /**
      * The estimate as a camera calibration: the intrinsics in force (estimated where identifiable), no
-     * distortion, and an IMU part with the bias and delay where they were identifiable.
+     * distortion, and an IMU part with the bias (when an axis of it was identifiable; the others keep the
+     * start's values) and the delay where it was identifiable.
      *
      * @param used the axis mapping the estimate was made with
      * @param sourceAxes the uncalibrated mapping of the data's source (see {@link ImuCalibration#rotationFor})
      */
     public CameraCalibration toCameraCalibration(AxisMapping used, AxisMapping sourceAxes, StabilizerConfig start) {
         StabilizerConfig c = applyTo(start);
-        boolean bias = ok && estimate(MotionCalibrator.Parameter.BIAS_X).identifiable()
-                && estimate(MotionCalibrator.Parameter.BIAS_Y).identifiable()
-                && estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable();
+        // an axis that is not identifiable keeps the start's value (estimated holds it)
+        boolean bias = ok && (estimate(MotionCalibrator.Parameter.BIAS_X).identifiable()
+                || estimate(MotionCalibrator.Parameter.BIAS_Y).identifiable()
+                || estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable());
         boolean delay = ok && estimate(MotionCalibrator.Parameter.IMU_DELAY).identifiable();
         ImuCalibration imu = new ImuCalibration(ImuCalibration.rotationFor(used, sourceAxes),
                 bias ? new double[] {estimated.biasXDegPerS(), estimated.biasYDegPerS(), estimated.biasZDegPerS()} : null,
