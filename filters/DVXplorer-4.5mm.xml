@@ -29,6 +29,7 @@
               <entry key="ImuSteadicam.lateEvents" value="AUTO"/>
               <entry key="ImuSteadicam.bufferLimitMs" value="100.0"/>
               <entry key="ImuSteadicam.calibrationSamples" value="1000"/>
+              <entry key="ImuSteadicam.motionCalibrationSeconds" value="5.0"/>
               <entry key="ImuSteadicam.showOverlay" value="true"/>
               <entry key="ImuSteadicam.showOverlayText" value="true"/>
             </map>

@@ -69,9 +69,7 @@ public final class CalibrateCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (!Files.isRegularFile(input)) {
-            throw new UsageException(Files.exists(input) ? "input is not a file: " + input : "input not found: " + input);
-        }
+        UsageException.requireInputFile(input);
         if (output != null && Files.exists(output)) {
             throw new UsageException("output exists, will not overwrite it: " + output);
         }

@@ -47,9 +47,7 @@ public final class InfoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (!Files.isRegularFile(input)) {
-            throw new UsageException(Files.exists(input) ? "input is not a file: " + input : "input not found: " + input);
-        }
+        UsageException.requireInputFile(input);
         PrintWriter out = spec.commandLine().getOut();
         RecordingSurvey s;
         try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},

@@ -52,9 +52,7 @@ public final class ReportCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (!Files.isRegularFile(input)) {
-            throw new UsageException(Files.exists(input) ? "input is not a file: " + input : "input not found: " + input);
-        }
+        UsageException.requireInputFile(input);
         if (stabilizer.calibrateFrom != null && stabilizer.biasDegPerS != null) {
             throw new UsageException("give either --bias or --calibrate-from, not both");
         }

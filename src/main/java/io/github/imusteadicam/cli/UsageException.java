@@ -7,4 +7,12 @@ public final class UsageException extends RuntimeException {
     public UsageException(String message) {
         super(message);
     }
+
+    /** Refuses an input that is not an existing regular file, saying which of the two it is. */
+    static void requireInputFile(java.nio.file.Path input) {
+        if (!java.nio.file.Files.isRegularFile(input)) {
+            throw new UsageException(java.nio.file.Files.exists(input) ? "input is not a file: " + input
+                    : "input not found: " + input);
+        }
+    }
 }

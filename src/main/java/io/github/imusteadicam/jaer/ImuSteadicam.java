@@ -999,7 +999,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     public void setMotionCalibrationSeconds(float seconds) {
         float old = motionCalibrationSeconds;
-        float v = Float.isFinite(seconds) ? Math.max(1f, Math.min(10f, seconds)) : old;
+        float v = Float.isFinite(seconds) ? clamp("motionCalibrationSeconds", seconds) : old;
         motionCalibrationSeconds = v;
         putFloat("motionCalibrationSeconds", v);
         getSupport().firePropertyChange("motionCalibrationSeconds", old, v);

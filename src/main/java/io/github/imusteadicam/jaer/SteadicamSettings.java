@@ -49,6 +49,7 @@ public final class SteadicamSettings {
         m.put("imuTimeOffsetMs", new Range(-100, 100));
         m.put("calibrationSamples", new Range(2, 100_000));
         m.put("bufferLimitMs", new Range(1, 1000));
+        m.put("motionCalibrationSeconds", new Range(1, 10)); // Calibrate From Motion's collection
         RANGES = Collections.unmodifiableMap(m);
     }
 

@@ -29,6 +29,6 @@ class UsageTextTest {
         assertEquals(SteadicamCli.COMMANDS.size() + 1, SteadicamCli.commandLine(new String[] {"stabilise"}).getSubcommands().size());
         CliRun r = CliRun.of("stabilise", "x");
         assertEquals(ExitCodes.USAGE, r.exitCode());
-        assertTrue(r.err().contains("Did you mean: steadicam stabilize?"), r.err());
+        assertTrue(r.err().contains("Did you mean: steadicam stabilize"), r.err()); // picocli may name calibrate too
     }
 }

@@ -90,15 +90,17 @@ class GyroCalibratorTest {
     }
 
     @Test
-    void aStabilizerWhoseCaptureEndsOnNanSamplesKeepsItsBiasAndSaysWhy() {
+    void aStabilizerKeepsNanSamplesFromItsCaptureAndKeepsItsBias() {
         Stabilizer s = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS346.withLens(4.0)));
         s.setBiasDegPerS(0.25, 0, 0);
         s.startCalibration(5);
         for (int i = 0; i < 5; i++) {
             s.addImuSample(1000L * (i + 1), Double.NaN, Double.NaN, Double.NaN); // threw "gyro bias must be finite"
         }
-        assertFalse(s.isCalibrating());
-        assertFalse(s.lastCalibration().accepted());
+        // the IMU sanity policy skips them before the capture: it waits for usable samples, and counts these
+        assertTrue(s.isCalibrating());
+        assertEquals(0.0, s.calibrationProgress());
+        assertEquals(5, s.imuCheck().unusable());
         assertEquals(0.25, s.biasDegPerS()[0]);
     }
 }

@@ -67,29 +67,8 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
      * AEDAT-2 raw DAVIS words) and R diag(-1, 1, -1) for jAER's sign-corrected IMUSample.
      */
     public AxisMapping axisMappingFor(AxisMapping sourceAxes) {
-        double[] dv = DV_AXES.matrix();
-        double[] src = sourceAxes.matrix();
-        double[] sourceToDv = new double[9];
-        double[] m = new double[9];
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                double s = 0;
-                for (int k = 0; k < 3; k++) {
-                    s += dv[3 * k + i] * src[3 * k + j]; // DV^T M_source
-                }
-                sourceToDv[3 * i + j] = s;
-            }
-        }
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                double s = 0;
-                for (int k = 0; k < 3; k++) {
-                    s += rotationImuToCamera[3 * i + k] * sourceToDv[3 * k + j];
-                }
-                m[3 * i + j] = s;
-            }
-        }
-        return AxisMapping.ofRotation("CALIBRATION", m);
+        double[] sourceToDv = product(DV_AXES.matrix(), true, sourceAxes.matrix(), false); // DV^T M_source
+        return AxisMapping.ofRotation("CALIBRATION", product(rotationImuToCamera, false, sourceToDv, false));
     }
 
     /**
@@ -98,30 +77,23 @@ public record ImuCalibration(double[] rotationImuToCamera, double[] gyroBiasDegP
      * on data in {@code sourceAxes} writes, so that DV and this project read the same mapping from it.
      */
     public static double[] rotationFor(AxisMapping used, AxisMapping sourceAxes) {
-        double[] u = used.matrix();
-        double[] src = sourceAxes.matrix();
-        double[] dv = DV_AXES.matrix();
-        double[] uSrcT = new double[9];
-        double[] r = new double[9];
+        double[] usedSourceT = product(used.matrix(), false, sourceAxes.matrix(), true);
+        return product(usedSourceT, false, DV_AXES.matrix(), false);
+    }
+
+    /** a b of two row-major 3x3 matrices, either taken transposed. */
+    private static double[] product(double[] a, boolean transposeA, double[] b, boolean transposeB) {
+        double[] m = new double[9];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++) {
                 double s = 0;
                 for (int k = 0; k < 3; k++) {
-                    s += u[3 * i + k] * src[3 * j + k]; // used M_source^T
+                    s += (transposeA ? a[3 * k + i] : a[3 * i + k]) * (transposeB ? b[3 * j + k] : b[3 * k + j]);
                 }
-                uSrcT[3 * i + j] = s;
+                m[3 * i + j] = s;
             }
         }
-        for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 3; j++) {
-                double s = 0;
-                for (int k = 0; k < 3; k++) {
-                    s += uSrcT[3 * i + k] * dv[3 * k + j];
-                }
-                r[3 * i + j] = s;
-            }
-        }
-        return r;
+        return m;
     }
 
     @Override
