@@ -50,6 +50,9 @@ public final class CalibrateCommand implements Callable<Integer> {
     @Option(names = "--json", description = "print JSON instead of text")
     boolean json;
 
+    @Option(names = "--progress", description = "show the progress bar even when stderr is not a terminal")
+    boolean progress;
+
     @Option(names = "--seconds", description = "seconds of the recording to calibrate from (default: ${DEFAULT-VALUE})",
             defaultValue = "10")
     double seconds;
@@ -87,7 +90,12 @@ public final class CalibrateCommand implements Callable<Integer> {
         }
         MotionCalibrator.Settings settings = stabilizer.calibrationSettings(spec.commandLine().getParseResult())
                 .withWindowUs(Math.round(windowMs * 1000));
-        RecordingCalibration.Result r = RecordingCalibration.run(input, start, seconds, settings, null);
+        RecordingCalibration.Result r;
+        // the bar follows the estimate, which takes the time (reading the first seconds is quick)
+        try (ProgressBar bar = ProgressBar.overFraction(spec.commandLine().getErr(), !json && (progress || System.console() != null))) {
+            r = RecordingCalibration.run(input, start, seconds, settings, bar::updateFraction);
+            bar.updateFraction(1); // the comparison of outputs after the estimate is done too
+        }
         MotionCalibration m = r.calibration();
         PrintWriter out = spec.commandLine().getOut();
         String wrote = null;

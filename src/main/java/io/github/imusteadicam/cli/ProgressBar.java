@@ -14,7 +14,10 @@ final class ProgressBar implements AutoCloseable {
     private static final long REDRAW_MS = 250;
 
     private final PrintWriter err;
-    private final boolean time;
+    /** What the bar counts: bytes read, microseconds of recording, or thousandths of a computation. */
+    private enum Unit { BYTES, TIME, FRACTION }
+
+    private final Unit unit;
     private final long totalBytes;
     private final AtomicLongArray bytesPerFile;
     private final Thread thread;
@@ -22,17 +25,27 @@ final class ProgressBar implements AutoCloseable {
     private volatile boolean running = true;
 
     ProgressBar(PrintWriter err, long[] fileSizes, boolean enabled) {
-        this(err, fileSizes, enabled, false);
+        this(err, fileSizes, enabled, Unit.BYTES);
     }
 
     /** A bar over {@code totalUs} microseconds of simulated (or recorded) time, updated with {@link #update}. */
     static ProgressBar overTime(PrintWriter err, long totalUs, boolean enabled) {
-        return new ProgressBar(err, new long[] {totalUs}, enabled, true);
+        return new ProgressBar(err, new long[] {totalUs}, enabled, Unit.TIME);
     }
 
-    private ProgressBar(PrintWriter err, long[] fileSizes, boolean enabled, boolean time) {
+    /** A bar over a computation that reports its fraction done: {@link #updateFraction}. */
+    static ProgressBar overFraction(PrintWriter err, boolean enabled) {
+        return new ProgressBar(err, new long[] {1000}, enabled, Unit.FRACTION);
+    }
+
+    /** The fraction done, 0..1, of a bar made by {@link #overFraction}. */
+    void updateFraction(double fraction) {
+        bytesPerFile.set(0, Math.round(1000 * Math.max(0, Math.min(1, fraction))));
+    }
+
+    private ProgressBar(PrintWriter err, long[] fileSizes, boolean enabled, Unit unit) {
         this.err = err;
-        this.time = time;
+        this.unit = unit;
         long t = 0;
         for (long s : fileSizes) {
             t += s;
@@ -74,7 +87,12 @@ final class ProgressBar implements AutoCloseable {
 
     private synchronized void draw() {
         double s = (System.nanoTime() - startNs) / 1e9;
-        err.print("\r" + (time ? timeLine(done(), totalBytes, s) : line(done(), totalBytes, s)));
+        String text = switch (unit) {
+            case BYTES -> line(done(), totalBytes, s);
+            case TIME -> timeLine(done(), totalBytes, s);
+            case FRACTION -> bar(done(), totalBytes) + eta(done(), totalBytes, s);
+        };
+        err.print("\r" + text);
         err.flush();
     }
 

@@ -19,9 +19,10 @@ class CalibrateCommandTest {
     @Test
     void calibratesTranslBoxesAndWritesADvCalibration() throws Exception {
         Path out = tmp.resolve("calib.json");
-        CliRun r = CliRun.of("calibrate", CliRun.translBoxes().toString(), "-o", out.toString());
+        CliRun r = CliRun.of("calibrate", CliRun.translBoxes().toString(), "-o", out.toString(), "--progress");
         System.out.print(r.out());
         assertEquals(ExitCodes.OK, r.exitCode(), r.toString());
+        assertTrue(r.err().contains("[##############################] 100%"), "the estimate's progress bar: " + r.err());
         String text = r.out();
         assertTrue(text.contains("gyro bias x: "), text);
         // a slow pan without roll: no number for the principal point, with the reason

@@ -78,6 +78,7 @@ class ImuSteadicamHostileInputTest {
     /** What came out of the filter that should not have: exceptions, or the chain disabling it. */
     private final List<String> escapes = new ArrayList<>();
     private long internalFaults;
+    private String firstFault;
 
     @Test
     void aThousandHostileSessionsThrowNothingOutOfTheFilter() {
@@ -101,6 +102,9 @@ class ImuSteadicamHostileInputTest {
             if (trial % 20 == 0) {
                 if (f != null) {
                     internalFaults += f.faultCount();
+                    if (f.faultCount() > 0 && firstFault == null) {
+                        firstFault = "trials " + (trial - 20) + "-" + (trial - 1) + ": " + f.getStatus();
+                    }
                 }
                 IMUSample.setGyroSensitivityScaleFactorDegPerSecPerLsb(savedGyroScale);
                 chip.setSizeX(240);
@@ -119,9 +123,12 @@ class ImuSteadicamHostileInputTest {
             }
         }
         internalFaults += f.faultCount();
+        if (f.faultCount() > 0 && firstFault == null) {
+            firstFault = "the last trials: " + f.getStatus();
+        }
         assertTrue(escapes.isEmpty(), escapes.size() + " exceptions out of the filter in " + trials + " sessions ("
                 + packets + " packets); first: " + (escapes.isEmpty() ? "" : escapes.get(0)));
-        assertEquals(0, internalFaults, "the guard caught errors that the filter should have handled itself");
+        assertEquals(0, internalFaults, "the guard caught errors that the filter should have handled itself; first in " + firstFault);
         assertTrue(packets > 8_000, "the sessions sent " + packets + " packets");
     }
 
