@@ -24,6 +24,11 @@ public class AEChip extends Chip2D {
         filterChain.contructPreferredFilters();
     }
 
+    /** The viewer showing this chip; null here, as for a chip in a chain without a viewer. */
+    public net.sf.jaer.graphics.AEViewer getAeViewer() {
+        return null;
+    }
+
     public ArrayList<Class> getDefaultEventFilterClasses() {
         return defaultEventFilters;
     }

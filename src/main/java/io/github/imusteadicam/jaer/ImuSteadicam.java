@@ -406,7 +406,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             return;
         }
         try {
-            super.propertyChange(evt);
+            // jAER's own handler answers "fileopen" through the chip's viewer: a chain without one (a
+            // program that drives jAER's classes itself) would fail in it
+            if (!"fileopen".equals(name) || chip.getAeViewer() != null) {
+                super.propertyChange(evt);
+            }
         } catch (RuntimeException | LinkageError e) {
             fault("propertyChange", e);
         }
