@@ -61,6 +61,23 @@ public final class CalibrationRecording {
         return lowerBound(eventTimestampUs, eventCount, tUs);
     }
 
+    /** Mean accelerometer vector (g) of IMU samples [from, to) into out; returns its length in g (0 for none). */
+    public double meanAccelG(int from, int to, double[] out) {
+        double x = 0;
+        double y = 0;
+        double z = 0;
+        for (int i = from; i < to; i++) {
+            x += accelXG[i];
+            y += accelYG[i];
+            z += accelZG[i];
+        }
+        int n = Math.max(1, to - from);
+        out[0] = x / n;
+        out[1] = y / n;
+        out[2] = z / n;
+        return to > from ? Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]) : 0;
+    }
+
     /** Index of the first IMU sample at or after {@code tUs} (imuCount if none). */
     public int firstImuAtOrAfter(long tUs) {
         return lowerBound(imuTimestampUs, imuCount, tUs);

@@ -103,25 +103,13 @@ final class GravityCheck {
         if (i1 <= i0) {
             return false;
         }
-        double x = 0;
-        double y = 0;
-        double z = 0;
-        for (int i = i0; i < i1; i++) {
-            x += rec.accelXG[i];
-            y += rec.accelYG[i];
-            z += rec.accelZG[i];
-        }
-        int n = i1 - i0;
-        x /= n;
-        y /= n;
-        z /= n;
-        double norm = Math.sqrt(x * x + y * y + z * z);
+        double norm = rec.meanAccelG(i0, i1, g);
         if (!(norm > 0.7 && norm < 1.3)) {
             return false;
         }
-        g[0] = x / norm;
-        g[1] = y / norm;
-        g[2] = z / norm;
+        g[0] /= norm;
+        g[1] /= norm;
+        g[2] /= norm;
         return true;
     }
 

@@ -158,19 +158,11 @@ public final class StillnessCheck {
     }
 
     private static double[] meanDirection(CalibrationRecording seg, int from, int to) {
-        double x = 0;
-        double y = 0;
-        double z = 0;
-        for (int i = from; i < to; i++) {
-            x += seg.accelXG[i];
-            y += seg.accelYG[i];
-            z += seg.accelZG[i];
-        }
-        double norm = Math.sqrt(x * x + y * y + z * z) / (to - from);
+        double[] g = new double[3];
+        double norm = seg.meanAccelG(from, to, g);
         if (!(norm > 0.5 && norm < 1.5)) {
             return null;
         }
-        double s = 1.0 / (norm * (to - from));
-        return new double[] {x * s, y * s, z * s};
+        return new double[] {g[0] / norm, g[1] / norm, g[2] / norm};
     }
 }
