@@ -171,15 +171,22 @@ public final class GaussianSplat {
         return len;
     }
 
+    /**
+     * Whether a footprint with these (floored) bounds lies inside the canvas: tested in double, before
+     * any cast, so that NaN (which fails every comparison) and huge positions are refused.
+     */
+    private boolean fits(double loX, double hiX, double loY, double hiY) {
+        return loX >= -marginPx && hiX <= sensorWidthPx - 1 + marginPx
+                && loY >= -marginPx && hiY <= sensorHeightPx - 1 + marginPx;
+    }
+
     /** Draws an event at a sub-pixel position; false (nothing drawn) when its footprint leaves the canvas. */
     public boolean add(double xPx, double yPx) {
-        // Reject in double first: the footprint must lie inside the canvas (NaN fails every comparison).
         double loX = Math.floor(xPx - reachPx + 0.5);
         double hiX = Math.floor(xPx + reachPx + 0.5);
         double loY = Math.floor(yPx - reachPx + 0.5);
         double hiY = Math.floor(yPx + reachPx + 0.5);
-        if (!(loX >= -marginPx && hiX <= sensorWidthPx - 1 + marginPx
-                && loY >= -marginPx && hiY <= sensorHeightPx - 1 + marginPx)) {
+        if (!fits(loX, hiX, loY, hiY)) {
             return false;
         }
         int x0 = (int) loX;
@@ -249,8 +256,7 @@ public final class GaussianSplat {
         double hiX = Math.floor(xPx + reachPx + 0.5);
         double loY = Math.floor(yPx - reachPx + 0.5);
         double hiY = Math.floor(yPx + reachPx + 0.5);
-        if (!(loX >= -marginPx && hiX <= sensorWidthPx - 1 + marginPx
-                && loY >= -marginPx && hiY <= sensorHeightPx - 1 + marginPx)) {
+        if (!fits(loX, hiX, loY, hiY)) {
             return; // was not drawn
         }
         sweepBox((int) loX, (int) hiX, (int) loY, (int) hiY);
