@@ -12,6 +12,9 @@
   <description>Gyro-based electronic stabilization of DVS/DAVIS event streams: a jAER filter and a batch tool.</description>
 
   <properties>
+    <!-- Tests keep java.util.prefs (the filter's preferences) in the build folder: concurrent test runs
+         never share or lock the user's own preference store. -->
+    <test.prefsArg>-Djava.util.prefs.userRoot=${project.build.directory}/java-prefs</test.prefsArg>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <maven.compiler.release>17</maven.compiler.release>
     <junit.version>5.11.3</junit.version>
@@ -154,7 +157,7 @@
         <version>${surefire.version}</version>
         <configuration>
           <trimStackTrace>false</trimStackTrace>
-          <argLine>-Xmx2g</argLine>
+          <argLine>-Xmx2g ${test.prefsArg}</argLine>
         </configuration>
       </plugin>
       <plugin>
@@ -176,7 +179,7 @@
         <version>${surefire.version}</version>
         <configuration>
           <trimStackTrace>false</trimStackTrace>
-          <argLine>-Xmx2g</argLine>
+          <argLine>-Xmx2g ${test.prefsArg}</argLine>
           <systemPropertyVariables>
             <steadicam.buildDir>${project.build.directory}</steadicam.buildDir>
             <steadicam.finalName>${project.build.finalName}</steadicam.finalName>
@@ -530,7 +533,7 @@
             <groupId>org.apache.maven.plugins</groupId>
             <artifactId>maven-surefire-plugin</artifactId>
             <configuration>
-              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED</argLine>
+              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED ${test.prefsArg}</argLine>
               <additionalClasspathElements>
                 <additionalClasspathElement>${jaer.runtime.classpath}</additionalClasspathElement>
               </additionalClasspathElements>
@@ -550,7 +553,7 @@
             <groupId>org.apache.maven.plugins</groupId>
             <artifactId>maven-failsafe-plugin</artifactId>
             <configuration>
-              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED</argLine>
+              <argLine>-Xmx2g --enable-native-access=ALL-UNNAMED ${test.prefsArg}</argLine>
               <additionalClasspathElements>
                 <additionalClasspathElement>${jaer.runtime.classpath}</additionalClasspathElement>
               </additionalClasspathElements>
