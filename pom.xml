@@ -21,7 +21,7 @@
     <picocli.version>4.7.6</picocli.version>
     <flatbuffers.version>24.3.25</flatbuffers.version>
     <!-- at.yawk.lz4: the maintained fork of lz4-java (org.lz4 is discontinued; 1.10.1+ has the fixes for
-         CVE-2025-12183 and CVE-2025-66566). 1.14.1 wrote AEDAT-4 LZ4 packets 4 % slower here (docs/performance.md). -->
+         CVE-2025-12183 and CVE-2025-66566). 1.14.1 wrote AEDAT-4 LZ4 packets 4 % slower here (docs/performance-history.md). -->
     <lz4.version>1.10.4</lz4.version>
     <zstd.version>1.5.6-6</zstd.version>
     <usb4java.version>1.3.0</usb4java.version>

@@ -26,7 +26,7 @@ import net.sf.jaer.eventprocessing.filter.Steadicam;
  * Cost per event that a filter adds inside a real jAER FilterChain (real DAVIS240C), over a filter that
  * only iterates the events, side by side with jAER's own Steadicam (hemisphere view off), on the same
  * packets: the simulated Fig. 5 shake in 10 ms slices (ImuPacket before the polarity packet).
- * Not a test: a harness run by hand (command in docs/performance.md, section "jAER filter").
+ * Not a test: a harness run by hand (command in docs/performance.md, "How to measure").
  *
  * <p>Each round refills every polarity packet from the simulated events (untimed: the filters change
  * events in place), then times chain.filterBundle over all slices. The filters are timed in turn within

@@ -14,15 +14,15 @@ import org.apache.commons.compress.compressors.lz4.BlockLZ4CompressorInputStream
  *
  * <p>Why not {@code net.jpountz.lz4.LZ4FrameInputStream}: it rejects frames with linked blocks
  * ("Dependent block stream is unsupported", lz4-java issues 176 and 190), and DV and dv-processing write
- * exactly such frames (FLG 0x40: linked 64 KiB blocks). Commons-compress's frame stream reads them but
- * at about 3 MB/s. So this class reads the frame container (header, block sizes, checksums) itself and
+ * exactly such frames (FLG 0x40: linked 64 KiB blocks). Commons-compress's frame stream reads them, but
+ * far too slowly. So this class reads the frame container (header, block sizes, checksums) itself and
  * leaves the LZ4 block decoding to libraries:
  * <ul>
  *   <li>lz4-java's safe block decompressor for independent blocks and for the first block of a frame.
  *       It refuses any match that points before the block's start, so on a linked block it either
  *       decodes the block exactly (the block made no use of the previous one) or throws;</li>
  *   <li>commons-compress's {@link BlockLZ4CompressorInputStream} primed with the previous 64 KiB for
- *       linked blocks that do refer back (slower, about 70-150 MB/s).</li>
+ *       linked blocks that do refer back (slower).</li>
  * </ul>
  * Header, block and content checksums are verified when the frame has them (DV's frames and this
  * project's have only the header checksum; files written by earlier versions have a content checksum).

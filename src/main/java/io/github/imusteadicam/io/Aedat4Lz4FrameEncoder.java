@@ -8,14 +8,12 @@ import net.jpountz.xxhash.XXHashFactory;
  * Writes one LZ4 frame (LZ4 frame format) per payload: independent 64 KiB blocks compressed by lz4-java's
  * block compressor straight into the output buffer, content size in the frame.
  *
- * <p>No content checksum, as in DV's own frames: xxHash32 over every payload cost a quarter of the LZ4
- * compression time (and as much again when reading); damage is still caught by the LZ4 block format
- * and the bounds-checked flatbuffer reader, though not every flipped bit is.
+ * <p>No content checksum, as in DV's own frames, for speed (docs/performance-history.md); damage is still
+ * caught by the LZ4 block format and the bounds-checked flatbuffer reader, though not every flipped bit is.
  *
  * <p>Why not {@code net.jpountz.lz4.LZ4FrameOutputStream}: per packet it allocates its block buffers and
- * copies the input once more; measured on event packets of 256 KiB it compresses at 25 M events/s against
- * 35 M events/s for the same block compressor called directly, which decides whether read + write
- * reaches 20 M events/s on one thread. The frames are the same kind: {@code LZ4FrameInputStream} and
+ * copies the input once more, which makes it markedly slower than the block compressor called directly
+ * (docs/performance-history.md). The frames are the same kind: {@code LZ4FrameInputStream} and
  * liblz4 (dv-processing) read them (checked in tests and by .ci/dv-check.sh).
  */
 final class Aedat4Lz4FrameEncoder {

@@ -41,7 +41,7 @@ final class Aedat4PacketEncoder {
         byte[] pol = b.polarity;
         final byte[] a = raw.buf;
         // The checks the caller relies on, in a loop of their own that vectorizes (fused into the
-        // encoding they cost 1-2 ns/event): the sign of (t - previous t), or-ed over the packet, tells
+        // encoding they cost more): the sign of (t - previous t), or-ed over the packet, tells
         // whether any event went back in time (exact for steps under 2^63 us); int16 can only be
         // exceeded on an array of unknown size.
         boolean valid = n == 0 || (t[from] >= previousUs && (xMaxPx <= Short.MAX_VALUE && yMaxPx <= Short.MAX_VALUE

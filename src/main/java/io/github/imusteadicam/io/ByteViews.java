@@ -6,8 +6,7 @@ import java.nio.ByteOrder;
 
 /**
  * int, long and short views of a byte[] for the per-event decode and encode loops: each access is one
- * intrinsic load or store, where a heap ByteBuffer's absolute get/put costs range and scope checks
- * per call on JDK 17 (measured: a quarter of the AEDAT-2 reader's time).
+ * intrinsic load or store, without the per-call range and scope checks of a heap ByteBuffer's get/put.
  */
 final class ByteViews {
     static final VarHandle INT_BE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.BIG_ENDIAN);
