@@ -393,7 +393,7 @@
                   <rules>
                     <requireJavaVersion>
                       <version>[21,)</version>
-                      <message>Building against a real jAER 3.3 (-Djaer.home=${jaer.home}) needs JDK 21 or newer: jAER's class files are Java 21 (version 65). Run Maven with e.g. JAVA_HOME=/usr/lib/jvm/temurin-25-jdk-amd64, or drop -Djaer.home to build against the stand-in.</message>
+                      <message>Building against a real jAER 3.3 (-Djaer.home=${jaer.home}) needs JDK 21 or newer: jAER's class files are Java 21 (version 65). Run Maven with JAVA_HOME pointing to a JDK 21 or newer, or drop -Djaer.home to build against the stand-in.</message>
                     </requireJavaVersion>
                     <requireFilesExist>
                       <files>
