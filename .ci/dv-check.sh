@@ -18,7 +18,7 @@ fi
 
 mvn -q -B test-compile dependency:build-classpath -Dmdep.outputFile="$OUT/classpath.txt" -Dmdep.includeScope=test
 java -Dsteadicam.requireData="${STEADICAM_REQUIRE_DATA:-${CI:-false}}" -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
-    io.github.imusteadicam.io.Aedat4InteropExport "$OUT"
+    io.github.imusteadicam.io.aedat4.Aedat4InteropExport "$OUT"
 java -cp "target/test-classes:target/classes:$(cat "$OUT/classpath.txt")" \
     io.github.imusteadicam.io.calibration.CalibrationInteropExport "$OUT"
 

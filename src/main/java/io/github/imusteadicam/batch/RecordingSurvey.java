@@ -4,7 +4,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.imu.ImuSampleCheck;
-import io.github.imusteadicam.io.Aedat2Reader;
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;

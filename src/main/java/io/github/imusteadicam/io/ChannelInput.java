@@ -16,21 +16,21 @@ import java.util.List;
  * between position and limit) so that the hot loops have no per-record calls; the file offset of every
  * buffered byte is {@link #bufStartOffset} + index, which the error messages need.
  */
-final class ChannelInput implements Closeable {
-    static final int DEFAULT_CAPACITY = 1 << 20;
+public final class ChannelInput implements Closeable {
+    public static final int DEFAULT_CAPACITY = 1 << 20;
     /** A single record larger than this (an AEDAT-3 frame event, say) is treated as corrupt. */
-    static final int MAX_CAPACITY = 256 << 20;
+    public static final int MAX_CAPACITY = 256 << 20;
     /** Header text beyond this is treated as corrupt rather than read into memory. */
-    static final int MAX_HEADER_BYTES = 64 << 20;
+    public static final int MAX_HEADER_BYTES = 64 << 20;
 
-    final Path file;
+    public final Path file;
     private final FileChannel channel;
-    ByteBuffer buf;
+    public ByteBuffer buf;
     /** File offset of {@code buf} index 0. */
-    long bufStartOffset;
+    public long bufStartOffset;
     private boolean eof;
 
-    ChannelInput(Path file, ByteOrder order) throws IOException {
+    public ChannelInput(Path file, ByteOrder order) throws IOException {
         this.file = file;
         this.channel = FileChannel.open(file, StandardOpenOption.READ);
         // a small file gets a buffer of its size (it grows for a larger record): opening many small files
@@ -39,16 +39,16 @@ final class ChannelInput implements Closeable {
         buf.limit(0);
     }
 
-    long size() throws IOException {
+    public long size() throws IOException {
         return channel.size();
     }
 
     /** File offset of the next unconsumed byte. */
-    long offset() {
+    public long offset() {
         return bufStartOffset + buf.position();
     }
 
-    long offsetOf(int bufIndex) {
+    public long offsetOf(int bufIndex) {
         return bufStartOffset + bufIndex;
     }
 
@@ -56,7 +56,7 @@ final class ChannelInput implements Closeable {
      * Makes at least {@code n} unconsumed bytes available, compacting, reading and (for large records)
      * growing the buffer; false when the file ends first (the bytes that are there stay available).
      */
-    boolean ensure(int n) throws IOException {
+    public boolean ensure(int n) throws IOException {
         if (buf.remaining() >= n) {
             return true;
         }
@@ -90,17 +90,17 @@ final class ChannelInput implements Closeable {
     }
 
     /** True once a read met the end of the file: the buffered bytes are all that is left. */
-    boolean atEof() {
+    public boolean atEof() {
         return eof;
     }
 
     /** Next byte without consuming it, or -1 at the end of the file. */
-    int peek() throws IOException {
+    public int peek() throws IOException {
         return ensure(1) ? buf.get(buf.position()) & 0xFF : -1;
     }
 
     /** One header line without its line terminator (ISO-8859-1), or null at the end of the file. */
-    String readLine(StringBuilder sb) throws IOException {
+    public String readLine(StringBuilder sb) throws IOException {
         sb.setLength(0);
         if (!ensure(1)) {
             return null;
@@ -124,7 +124,7 @@ final class ChannelInput implements Closeable {
      * the first line that does not start with '#' (AEDAT-2; a first data byte of 0x23 would be taken as
      * header, as in jAER); otherwise it ends after the line equal to {@code endLine} (AEDAT-3).
      */
-    List<String> readHeaderLines(String endLine) throws IOException {
+    public List<String> readHeaderLines(String endLine) throws IOException {
         List<String> lines = new ArrayList<>();
         StringBuilder sb = new StringBuilder(128);
         long start = offset();
@@ -155,7 +155,7 @@ final class ChannelInput implements Closeable {
     }
 
     /** The first line (up to 64 bytes) for magic detection, without consuming it; "" for an empty file. */
-    static String firstLine(Path file) throws IOException {
+    public static String firstLine(Path file) throws IOException {
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
             ByteBuffer b = ByteBuffer.allocate(64);
             while (b.hasRemaining() && ch.read(b) >= 0) {

@@ -12,20 +12,20 @@ import java.nio.file.StandardOpenOption;
  * Sequential buffered writing of one file, the twin of {@link ChannelInput}. The encoders put records
  * into {@link #buf} directly and call {@link #flush()} when it is full.
  */
-final class ChannelOutput implements Closeable {
-    static final int DEFAULT_CAPACITY = 1 << 20;
+public final class ChannelOutput implements Closeable {
+    public static final int DEFAULT_CAPACITY = 1 << 20;
 
-    final ByteBuffer buf;
+    public final ByteBuffer buf;
     private final FileChannel channel;
 
-    ChannelOutput(Path file, ByteOrder order) throws IOException {
+    public ChannelOutput(Path file, ByteOrder order) throws IOException {
         this.channel = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.TRUNCATE_EXISTING,
                 StandardOpenOption.WRITE);
         this.buf = ByteBuffer.allocate(DEFAULT_CAPACITY).order(order);
     }
 
     /** Appends bytes, writing a payload larger than the buffer straight through. */
-    void writeBytes(byte[] payload) throws IOException {
+    public void writeBytes(byte[] payload) throws IOException {
         if (payload.length > buf.remaining()) {
             flush();
             if (payload.length > buf.capacity()) {
@@ -40,7 +40,7 @@ final class ChannelOutput implements Closeable {
     }
 
     /** Writes out everything buffered. */
-    void flush() throws IOException {
+    public void flush() throws IOException {
         buf.flip();
         while (buf.hasRemaining()) {
             channel.write(buf);

@@ -9,7 +9,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
  * Used by writers whose format has a fixed axis convention (AEDAT-2 raw DAVIS words, AEDAT-3 libcaer).
  * The same permutation is applied to the accelerometer, which sits in the same chip as the gyro.
  */
-final class ImuAxisConversion {
+public final class ImuAxisConversion {
     private final int[] sourceIndex = new int[3];
     private final boolean[] negate = new boolean[3];
     private final boolean identity;
@@ -37,16 +37,16 @@ final class ImuAxisConversion {
     }
 
     /** Conversion from {@code from} axes (null: already in {@code to}) to {@code to} axes. */
-    static ImuAxisConversion between(AxisMapping from, AxisMapping to) {
+    public static ImuAxisConversion between(AxisMapping from, AxisMapping to) {
         return new ImuAxisConversion(from == null ? to : from, to);
     }
 
-    boolean isIdentity() {
+    public boolean isIdentity() {
         return identity;
     }
 
     /** Component {@code k} (0..2) of the converted vector (x, y, z). */
-    float component(int k, float x, float y, float z) {
+    public float component(int k, float x, float y, float z) {
         int a = sourceIndex[k];
         float v = a == 0 ? x : a == 1 ? y : z;
         return negate[k] ? -v : v;

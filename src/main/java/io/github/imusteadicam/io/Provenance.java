@@ -48,7 +48,7 @@ public final class Provenance {
     }
 
     /** The entries as header comment lines ("#" + space for AEDAT-2, "#" for AEDAT-3.1), each ended by CR LF. */
-    String commentLines(String hash) {
+    public String commentLines(String hash) {
         StringBuilder b = new StringBuilder();
         for (Map.Entry<String, String> e : entries.entrySet()) {
             b.append(hash).append(PREFIX).append(e.getKey()).append(": ").append(e.getValue()).append("\r\n");

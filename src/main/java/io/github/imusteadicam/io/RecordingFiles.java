@@ -1,5 +1,11 @@
 package io.github.imusteadicam.io;
 
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import io.github.imusteadicam.io.aedat2.Aedat2Writer;
+import io.github.imusteadicam.io.aedat3.Aedat3Reader;
+import io.github.imusteadicam.io.aedat3.Aedat3Writer;
+import io.github.imusteadicam.io.aedat4.Aedat4Reader;
+import io.github.imusteadicam.io.aedat4.Aedat4Writer;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,6 +1,7 @@
 package io.github.imusteadicam.io;
 
 import com.code_intelligence.jazzer.junit.FuzzTest;
+import io.github.imusteadicam.io.aedat4.Aedat4Reader;
 import java.io.IOException;
 
 /**

@@ -3,6 +3,8 @@ package io.github.imusteadicam.io;
 import static org.junit.jupiter.api.Assertions.assertDoesNotThrow;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import io.github.imusteadicam.io.aedat3.Aedat3Reader;
 import java.io.InputStream;
 import java.lang.management.ManagementFactory;
 import org.junit.jupiter.api.Test;

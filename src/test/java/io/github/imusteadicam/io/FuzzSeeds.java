@@ -1,6 +1,12 @@
 package io.github.imusteadicam.io;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import io.github.imusteadicam.io.aedat3.Aedat3Reader;
+import io.github.imusteadicam.io.aedat4.Aedat4Compression;
+import io.github.imusteadicam.io.aedat4.Aedat4Reader;
+import io.github.imusteadicam.io.aedat4.Aedat4TestAccess;
+import io.github.imusteadicam.io.aedat4.Aedat4Writer;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -61,7 +67,7 @@ final class FuzzSeeds {
 
     /** Offset of the first packet of an AEDAT-4 file (after the version line, length and IOHeader). */
     static int firstPacket(byte[] file) {
-        int n = Aedat4Reader.MAGIC.length;
+        int n = Aedat4TestAccess.magic().length;
         return n + 4 + ByteBuffer.wrap(file, n, 4).order(ByteOrder.LITTLE_ENDIAN).getInt();
     }
 
@@ -97,14 +103,9 @@ final class FuzzSeeds {
         } finally {
             Files.deleteIfExists(f);
         }
-        byte[] header;
-        try {
-            header = Aedat4PacketEncoder.header(c, xml).bytes();
-        } catch (Aedat4DataException e) {
-            throw new IOException(e);
-        }
+        byte[] header = Aedat4TestAccess.ioHeader(c, xml);
         ByteArrayOutputStream out = new ByteArrayOutputStream();
-        out.write(Aedat4Reader.MAGIC);
+        out.write(Aedat4TestAccess.magic());
         out.write(ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN).putInt(header.length).array());
         out.write(header);
         return out.toByteArray();

@@ -6,20 +6,20 @@ import java.util.Arrays;
 import java.util.List;
 
 /** Everything a reader delivers, concatenated, for assertions. Test helper. */
-final class RecordingContents {
-    long[] eventTs = new long[0];
-    int[] x = new int[0];
-    int[] y = new int[0];
-    byte[] pol = new byte[0];
-    int events;
-    long[] imuTs = new long[0];
-    float[][] imu = new float[7][0]; // gx gy gz ax ay az temp
-    int imuSamples;
-    final List<RecordingChunk.PassThrough> passThrough = new ArrayList<>();
-    final List<Integer> chunkEventCounts = new ArrayList<>();
+public final class RecordingContents {
+    public long[] eventTs = new long[0];
+    public int[] x = new int[0];
+    public int[] y = new int[0];
+    public byte[] pol = new byte[0];
+    public int events;
+    public long[] imuTs = new long[0];
+    public float[][] imu = new float[7][0]; // gx gy gz ax ay az temp
+    public int imuSamples;
+    public final List<RecordingChunk.PassThrough> passThrough = new ArrayList<>();
+    public final List<Integer> chunkEventCounts = new ArrayList<>();
 
     /** Reads to the end (or to the first exception, which is rethrown after recording what came before). */
-    static RecordingContents readAll(RecordingReader r, RecordingContents into) throws IOException {
+    public static RecordingContents readAll(RecordingReader r, RecordingContents into) throws IOException {
         RecordingChunk c = new RecordingChunk(16, 4);
         while (r.read(c)) {
             into.add(c);
@@ -27,11 +27,11 @@ final class RecordingContents {
         return into;
     }
 
-    static RecordingContents readAll(RecordingReader r) throws IOException {
+    public static RecordingContents readAll(RecordingReader r) throws IOException {
         return readAll(r, new RecordingContents());
     }
 
-    void add(RecordingChunk c) {
+    public void add(RecordingChunk c) {
         chunkEventCounts.add(c.events.size);
         int n = c.events.size;
         eventTs = Arrays.copyOf(eventTs, events + n);

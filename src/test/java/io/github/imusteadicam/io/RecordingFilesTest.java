@@ -6,6 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import io.github.imusteadicam.io.aedat2.Aedat2Writer;
+import io.github.imusteadicam.io.aedat3.Aedat3Reader;
+import io.github.imusteadicam.io.aedat3.Aedat3Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;

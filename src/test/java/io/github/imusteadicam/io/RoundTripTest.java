@@ -11,6 +11,10 @@ import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import io.github.imusteadicam.io.aedat2.Aedat2Writer;
+import io.github.imusteadicam.io.aedat3.Aedat3ReaderTest;
+import io.github.imusteadicam.io.aedat3.Aedat3Writer;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -19,12 +23,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /** read -> write -> read gives the same streams, for AEDAT-2 and AEDAT-3.1. */
-class RoundTripTest {
+public class RoundTripTest {
     @TempDir
     Path dir;
 
     /** Copies every chunk of {@code in} to {@code out}; returns the writer for its counters. */
-    static <W extends RecordingWriter> W copy(RecordingReader in, W out) throws IOException {
+    public static <W extends RecordingWriter> W copy(RecordingReader in, W out) throws IOException {
         try (in; out) {
             RecordingChunk c = new RecordingChunk(1024, 64);
             while (in.read(c)) {

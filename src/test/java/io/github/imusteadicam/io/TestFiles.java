@@ -10,22 +10,22 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 /** Shared test data and hand-built AEDAT files. */
-final class TestFiles {
+public final class TestFiles {
     private TestFiles() {}
 
-    static final String DAVIS240_HEADER = "#!AER-DAT2.0\r\n"
+    public static final String DAVIS240_HEADER = "#!AER-DAT2.0\r\n"
             + "# This is a raw AE data file - do not edit\r\n"
             + "# AEChip: eu.seebetter.ini.chips.davis.DAVIS240C\r\n"
             + "#                <entry key=\"ImuGyroScale\" value=\"GyroFullScaleDegPerSec1000\"/>\r\n"
             + "#                <entry key=\"ImuAccelScale\" value=\"ImuAccelScaleG8\"/>\r\n";
 
     /** The real DAVIS240C recording (see {@link TestData}: skips or fails when it is missing). */
-    static Path translBoxes() {
+    public static Path translBoxes() {
         return TestData.file(TestData.TRANSL_BOXES);
     }
 
     /** Builds an AEDAT-2 file: the header text, then (address, timestamp) pairs, then {@code tail} raw bytes. */
-    static Path aedat2(Path dir, String name, String header, int[] addrTs, byte[] tail) throws IOException {
+    public static Path aedat2(Path dir, String name, String header, int[] addrTs, byte[] tail) throws IOException {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         out.write(header.getBytes(StandardCharsets.ISO_8859_1));
         ByteBuffer b = ByteBuffer.allocate(addrTs.length * 4).order(ByteOrder.BIG_ENDIAN);
@@ -41,16 +41,16 @@ final class TestFiles {
         return p;
     }
 
-    static int dvs(int rawx, int rawy, boolean on) {
+    public static int dvs(int rawx, int rawy, boolean on) {
         return (rawy << 22) | (rawx << 12) | (on ? 1 << 11 : 0);
     }
 
-    static int imuWord(int code, int value) {
+    public static int imuWord(int code, int value) {
         return 0x80000C00 | (code << 28) | ((value & 0xFFFF) << 12);
     }
 
     /** Seven IMU (address, timestamp) pairs for one sample. */
-    static int[] imuSample(int ts, int ax, int ay, int az, int temp, int gx, int gy, int gz) {
+    public static int[] imuSample(int ts, int ax, int ay, int az, int temp, int gx, int gy, int gz) {
         int[] v = {ax, ay, az, temp, gx, gy, gz};
         int[] r = new int[14];
         for (int c = 0; c < 7; c++) {
@@ -60,7 +60,7 @@ final class TestFiles {
         return r;
     }
 
-    static int[] concat(int[]... parts) {
+    public static int[] concat(int[]... parts) {
         int n = 0;
         for (int[] p : parts) {
             n += p.length;
@@ -74,22 +74,22 @@ final class TestFiles {
         return r;
     }
 
-    static String aedat3Header(String source) {
+    public static String aedat3Header(String source) {
         return "#!AER-DAT3.1\r\n#Format: RAW\r\n#Source 1: " + source + "\r\n#Start-Time: 2017-01-01 12:00:00 (TZ+0100)\r\n"
                 + "#!END-HEADER\r\n";
     }
 
     /** A little-endian AEDAT-3 packet header. */
-    static void packetHeader(ByteBuffer b, int type, int size, int overflow, int number, int valid) {
+    public static void packetHeader(ByteBuffer b, int type, int size, int overflow, int number, int valid) {
         b.putShort((short) type).putShort((short) 1).putInt(size).putInt(4).putInt(overflow).putInt(number)
                 .putInt(number).putInt(valid);
     }
 
-    static ByteBuffer le(int capacity) {
+    public static ByteBuffer le(int capacity) {
         return ByteBuffer.allocate(capacity).order(ByteOrder.LITTLE_ENDIAN);
     }
 
-    static Path write(Path dir, String name, String header, ByteBuffer body) throws IOException {
+    public static Path write(Path dir, String name, String header, ByteBuffer body) throws IOException {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         out.write(header.getBytes(StandardCharsets.ISO_8859_1));
         out.write(body.array(), 0, body.position());

@@ -1,0 +1,563 @@
+package io.github.imusteadicam.io.aedat3;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.io.ChannelInput;
+import io.github.imusteadicam.io.ReaderOptions;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormatException;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.io.SensorModel;
+import io.github.imusteadicam.io.TimestampOrderException;
+import io.github.imusteadicam.io.TruncatedRecordingException;
+import io.github.imusteadicam.io.aedat2.Aedat2Reader;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/**
+ * Streaming reader for libcaer/cAER AEDAT 3.1: '#' header lines up to '#!END-HEADER', then packets of a
+ * 28-byte little-endian header (int16 eventType, int16 eventSource, int32 eventSize, eventTSOffset,
+ * eventTSOverflow, eventCapacity, eventNumber, eventValid) and eventNumber events of eventSize bytes.
+ *
+ * <p>Decoded: POLARITY_EVENT (type 1, 8 bytes: data bit 0 valid, bit 1 polarity, bits 2..16 y,
+ * bits 17..31 x; int32 timestamp) and IMU6_EVENT (type 3, 36 bytes: info, timestamp, accel x/y/z in g,
+ * gyro x/y/z in deg/s, temperature in C, floats). Type numbers and layouts as in libcaer's
+ * events/common.h, polarity.h and imu6.h. Invalid events (valid bit 0) are skipped and counted.
+ * Everything else (special 0, frame 2, IMU9 4, ...) passes through: each piece of a packet becomes one
+ * {@link RecordingChunk.PassThrough} whose payload is a complete packet (header with the piece's count,
+ * then its events), so that {@link Aedat3Writer} can write it back as it is.
+ *
+ * <p>Coordinates: libcaer's (0,0) is the upper-left pixel (polarity.h), i.e. already the camera frame.
+ * IMU: libcaer has already converted to physical units and applied the device's axis flips; these are
+ * the values DV writes to AEDAT-4 too, hence {@link AxisMapping#DV_AEDAT4}.
+ *
+ * <p>Timestamps: timestamp64 = (eventTSOverflow << 31) | timestamp (libcaer TS_OVERFLOW_SHIFT), so there
+ * is no wrap to guess. Packets of different types cover overlapping time ranges, so monotonicity is
+ * checked per decoded event type: a decrease is an error unless {@link ReaderOptions#lenientTimestamps()},
+ * which gives the record the previous time of its stream (clamps) and counts it.
+ *
+ * <p>Chunks are time slices: for the same reason a chunk only gets the data up to the smallest of the
+ * streams' latest timestamps (polarity and, for a camera with an IMU, IMU6); the rest waits for the next
+ * read. So a consumer (or an AEDAT-2 writer) never gets an IMU sample older than events it already had.
+ * Each stream stays in file order. If a stream stays silent for {@value #STAGE_LIMIT_CHUNKS} chunks'
+ * worth of records, everything staged is released and that stream no longer holds the others back.
+ */
+public final class Aedat3Reader implements RecordingReader {
+    public static final String FORMAT = "AEDAT-3.1";
+    public static final String MAGIC = "#!AER-DAT3.1";
+    static final String END_HEADER = "#!END-HEADER";
+    static final int PACKET_HEADER_BYTES = 28;
+
+    static final int SPECIAL_EVENT = 0;
+    static final int POLARITY_EVENT = 1;
+    static final int FRAME_EVENT = 2;
+    static final int IMU6_EVENT = 3;
+    static final int IMU9_EVENT = 4;
+    static final int POLARITY_SIZE = 8;
+    static final int IMU6_SIZE = 36;
+
+    private static final int MAX_PIECE_BYTES = 1 << 20;
+    /** Staged records beyond this many chunks release everything (a stream stopped): bounds memory. */
+    private static final int STAGE_LIMIT_CHUNKS = 4;
+    private static final Pattern SOURCE = Pattern.compile("^#Source\\s+(\\d+)\\s*:\\s*(.*)$");
+    private static final Pattern SIZE_LINE = Pattern.compile("^#Sensor-Size:\\s*(\\d+)x(\\d+)");
+
+    private final ChannelInput in;
+    private final RecordingInfo info;
+    private final int chunkRecords;
+    private final boolean lenient;
+    private final boolean salvage;
+    private String salvageNote;
+
+    // current packet
+    private int type;
+    private int source;
+    private int size;
+    private int tsOffset;
+    private int tsOverflow;
+    private int remaining;
+    private int number;
+    private long packetOffset;
+
+    private long lastPolarityUs = Long.MIN_VALUE;
+    private long lastImuUs = Long.MIN_VALUE;
+    private RecordingFormatException pending;
+    private boolean done;
+    /** Decoded data not yet handed out because another stream has not caught up with it. */
+    private final RecordingChunk stage = new RecordingChunk(0, 0);
+    private boolean polarityExpected = true;
+    private boolean imuExpected;
+    private long invalidEvents;
+    private long nonMonotonicTimestamps;
+
+    private Aedat3Reader(ChannelInput in, ReaderOptions options) throws IOException {
+        this.in = in;
+        this.chunkRecords = options.chunkRecords();
+        this.lenient = options.lenientTimestamps();
+        this.salvage = options.salvage();
+        Path file = in.file;
+        if (in.size() == 0) {
+            throw new RecordingFormatException(file, 0, "empty file (expected an '" + MAGIC + "' header)");
+        }
+        String first = ChannelInput.firstLine(file).trim();
+        if (!first.equals(MAGIC)) {
+            throw new RecordingFormatException(file, 0, "not an AEDAT 3.1 file: first line is '"
+                    + Aedat2Reader.abbreviate(first) + "', expected '" + MAGIC + "'");
+        }
+        List<String> lines = in.readHeaderLines(END_HEADER);
+        String sensor = "";
+        int w = 0;
+        int h = 0;
+        for (String line : lines) {
+            String l = line.trim();
+            if (l.startsWith("#Format:")) {
+                String f = l.substring("#Format:".length()).trim();
+                if (!f.equalsIgnoreCase("RAW")) {
+                    throw new RecordingFormatException(file, 0, "unsupported AEDAT 3.1 '#Format: " + f + "' (only RAW)");
+                }
+            }
+            Matcher m = SOURCE.matcher(l);
+            if (m.matches() && sensor.isEmpty()) {
+                sensor = m.group(2).trim();
+            }
+            Matcher s = SIZE_LINE.matcher(l);
+            if (s.find()) {
+                w = Integer.parseInt(s.group(1));
+                h = Integer.parseInt(s.group(2));
+            }
+        }
+        SensorModel model = SensorModel.byName(sensor);
+        if (model != null) {
+            w = model.widthPx();
+            h = model.heightPx();
+        }
+        boolean imu = model == null || model.hasImu();
+        info = new RecordingInfo(FORMAT, sensor, w, h, imu, AxisMapping.DV_AEDAT4, 0, 0, String.join("\n", lines));
+        imuExpected = imu;
+    }
+
+    public static Aedat3Reader open(Path file) throws IOException {
+        return open(file, ReaderOptions.DEFAULT);
+    }
+
+    public static Aedat3Reader open(Path file, ReaderOptions options) throws IOException {
+        ChannelInput in = new ChannelInput(file, ByteOrder.LITTLE_ENDIAN);
+        try {
+            return new Aedat3Reader(in, options);
+        } catch (IOException | RuntimeException e) {
+            in.close();
+            throw e;
+        }
+    }
+
+    @Override
+    public RecordingInfo info() {
+        return info;
+    }
+
+    /** Polarity and IMU6 events skipped because their valid bit was 0. */
+    public long invalidEvents() {
+        return invalidEvents;
+    }
+
+    /** Backwards timestamp steps clamped in lenient mode. */
+    public long nonMonotonicTimestamps() {
+        return nonMonotonicTimestamps;
+    }
+
+    @Override
+    public long position() {
+        return in.offset();
+    }
+
+    @Override
+    public boolean read(RecordingChunk chunk) throws IOException {
+        chunk.clear();
+        if (pending != null && isEmpty(stage)) {
+            throw pending;
+        }
+        while (true) {
+            if (!done && pending == null) {
+                decodeRound(stage);
+            }
+            boolean end = done || pending != null;
+            boolean force = !end && stagedRecords() > STAGE_LIMIT_CHUNKS * (long) chunkRecords;
+            if (force) {
+                // a stream that never showed up does not hold the others back any more
+                polarityExpected &= lastPolarityUs != Long.MIN_VALUE;
+                imuExpected &= lastImuUs != Long.MIN_VALUE;
+            }
+            moveUpTo(end || force ? Long.MAX_VALUE : watermarkUs(), chunk);
+            if (!isEmpty(chunk)) {
+                return true;
+            }
+            if (end) {
+                if (pending != null) {
+                    throw pending;
+                }
+                return false;
+            }
+        }
+    }
+
+    /** Decodes about {@code chunkRecords} records into {@code into}, stopping early at the end or an error. */
+    private void decodeRound(RecordingChunk into) throws IOException {
+        into.events.ensureCapacity(into.events.size + chunkRecords);
+        int records = 0;
+        while (records < chunkRecords && pending == null && !done) {
+            if (remaining == 0) {
+                nextPacket();
+                continue;
+            }
+            if (!in.ensure(size)) {
+                truncated();
+                break;
+            }
+            int max = chunkRecords - records;
+            if (type == POLARITY_EVENT) {
+                records += decodePolarity(into.events, max);
+            } else if (type == IMU6_EVENT) {
+                records += decodeImu6(into.imu, max);
+            } else {
+                records += passThrough(into, max);
+            }
+        }
+    }
+
+    /**
+     * The time up to which every expected stream is complete: the smallest of the streams' latest
+     * timestamps (a stream expected but not yet seen holds everything back).
+     */
+    private long watermarkUs() {
+        long w = Long.MAX_VALUE;
+        if (polarityExpected || lastPolarityUs != Long.MIN_VALUE) {
+            w = Math.min(w, lastPolarityUs);
+        }
+        if (imuExpected || lastImuUs != Long.MIN_VALUE) {
+            w = Math.min(w, lastImuUs);
+        }
+        return w;
+    }
+
+    private long stagedRecords() {
+        return (long) stage.events.size + stage.imu.size + stage.passThrough.size();
+    }
+
+    private static boolean isEmpty(RecordingChunk c) {
+        return c.events.size == 0 && c.imu.size == 0 && c.passThrough.isEmpty();
+    }
+
+    /** Moves the staged data with timestamps up to {@code wUs} (a prefix of each stream) to {@code out}. */
+    private void moveUpTo(long wUs, RecordingChunk out) {
+        EventBatch se = stage.events;
+        int k = prefix(se.timestampUs, se.size, wUs);
+        if (k > 0) {
+            EventBatch oe = out.events;
+            oe.ensureCapacity(oe.size + k);
+            System.arraycopy(se.timestampUs, 0, oe.timestampUs, oe.size, k);
+            System.arraycopy(se.xPx, 0, oe.xPx, oe.size, k);
+            System.arraycopy(se.yPx, 0, oe.yPx, oe.size, k);
+            System.arraycopy(se.polarity, 0, oe.polarity, oe.size, k);
+            System.arraycopy(se.flags, 0, oe.flags, oe.size, k);
+            oe.size += k;
+            int rest = se.size - k;
+            System.arraycopy(se.timestampUs, k, se.timestampUs, 0, rest);
+            System.arraycopy(se.xPx, k, se.xPx, 0, rest);
+            System.arraycopy(se.yPx, k, se.yPx, 0, rest);
+            System.arraycopy(se.polarity, k, se.polarity, 0, rest);
+            System.arraycopy(se.flags, k, se.flags, 0, rest);
+            se.size = rest;
+        }
+        ImuBatch si = stage.imu;
+        int m = prefix(si.timestampUs, si.size, wUs);
+        if (m > 0) {
+            ImuBatch oi = out.imu;
+            oi.ensureCapacity(oi.size + m);
+            float[][] from = imuArrays(si);
+            float[][] to = imuArrays(oi);
+            System.arraycopy(si.timestampUs, 0, oi.timestampUs, oi.size, m);
+            System.arraycopy(si.timestampUs, m, si.timestampUs, 0, si.size - m);
+            for (int a = 0; a < from.length; a++) {
+                System.arraycopy(from[a], 0, to[a], oi.size, m);
+                System.arraycopy(from[a], m, from[a], 0, si.size - m);
+            }
+            oi.size += m;
+            si.size -= m;
+        }
+        if (!stage.passThrough.isEmpty()) {
+            var it = stage.passThrough.iterator();
+            while (it.hasNext()) {
+                RecordingChunk.PassThrough p = it.next();
+                if (p.timestampUs() <= wUs) {
+                    out.passThrough.add(p);
+                    it.remove();
+                }
+            }
+        }
+    }
+
+    private static int prefix(long[] ts, int n, long wUs) {
+        int k = 0;
+        while (k < n && ts[k] <= wUs) {
+            k++;
+        }
+        return k;
+    }
+
+    private static float[][] imuArrays(ImuBatch b) {
+        return new float[][] {b.gyroXDegPerS, b.gyroYDegPerS, b.gyroZDegPerS, b.accelXG, b.accelYG, b.accelZG,
+            b.temperatureC};
+    }
+
+    private void nextPacket() throws IOException {
+        if (!in.ensure(PACKET_HEADER_BYTES)) {
+            done = true;
+            int rest = in.buf.remaining();
+            if (rest > 0) {
+                cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet header: the file ends "
+                        + rest + " bytes into a " + PACKET_HEADER_BYTES + "-byte packet header", rest));
+            }
+            return;
+        }
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        long off = in.offsetOf(p);
+        int t = b.getShort(p);
+        int src = b.getShort(p + 2);
+        int sz = b.getInt(p + 4);
+        int tso = b.getInt(p + 8);
+        int ovf = b.getInt(p + 12);
+        int num = b.getInt(p + 20);
+        String bad = null;
+        if (t < 0) {
+            bad = "negative event type " + t;
+        } else if (sz <= 0) {
+            bad = "event size " + sz + " for event type " + t;
+        } else if (num < 0) {
+            bad = "negative event number " + num;
+        } else if (ovf < 0) {
+            bad = "negative timestamp overflow " + ovf;
+        } else if (tso < 0 || tso > sz - 4) {
+            bad = "timestamp offset " + tso + " outside the " + sz + "-byte event";
+        } else {
+            int expected = expectedSize(t);
+            if (expected > 0 && sz != expected) {
+                bad = "unknown event size " + sz + " for event type " + t + " (" + typeName(t) + " events are "
+                        + expected + " bytes)";
+            } else if (t == FRAME_EVENT && sz < 36) {
+                bad = "frame event size " + sz + " is below the 36-byte frame header";
+            } else if ((t == POLARITY_EVENT || t == IMU6_EVENT || t == SPECIAL_EVENT) && tso != 4) {
+                bad = "timestamp offset " + tso + " for " + typeName(t) + " events (expected 4)";
+            }
+        }
+        if (bad != null) {
+            pending = new RecordingFormatException(in.file, off, "bad packet header: " + bad);
+            done = true;
+            return;
+        }
+        type = t;
+        source = src;
+        size = sz;
+        tsOffset = tso;
+        tsOverflow = ovf;
+        number = num;
+        remaining = num;
+        packetOffset = off;
+        b.position(p + PACKET_HEADER_BYTES);
+    }
+
+    private void truncated() {
+        done = true;
+        int complete = number - remaining;
+        cutShort(new TruncatedRecordingException(in.file, in.offset(), "truncated packet: the " + typeName(type)
+                + " packet at byte " + packetOffset + " declares " + number + " events of " + size
+                + " bytes, the file ends after " + complete + " complete ones and " + in.buf.remaining() + " bytes",
+                in.buf.remaining()));
+    }
+
+    /** A salvaging read ends at the last complete event and keeps the note; otherwise the error is pending. */
+    private void cutShort(TruncatedRecordingException e) {
+        if (salvage) {
+            salvageNote = e.salvageNote();
+        } else {
+            pending = e;
+        }
+    }
+
+    private static int expectedSize(int t) {
+        switch (t) {
+            case SPECIAL_EVENT:
+            case POLARITY_EVENT:
+                return 8;
+            case IMU6_EVENT:
+                return IMU6_SIZE;
+            case IMU9_EVENT:
+                return 48;
+            default:
+                return -1;
+        }
+    }
+
+    static String typeName(int t) {
+        switch (t) {
+            case SPECIAL_EVENT:
+                return "special";
+            case POLARITY_EVENT:
+                return "polarity";
+            case FRAME_EVENT:
+                return "frame";
+            case IMU6_EVENT:
+                return "imu6";
+            case IMU9_EVENT:
+                return "imu9";
+            default:
+                return "type" + t;
+        }
+    }
+
+    private int decodePolarity(EventBatch ev, int max) {
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        int k = Math.min(Math.min(remaining, max), b.remaining() >>> 3);
+        final int end = p + k * POLARITY_SIZE;
+        final long[] ets = ev.timestampUs;
+        final int[] ex = ev.xPx;
+        final int[] ey = ev.yPx;
+        final byte[] ep = ev.polarity;
+        final byte[] ef = ev.flags;
+        int n = ev.size;
+        final long base = (long) tsOverflow << 31;
+        long last = lastPolarityUs;
+        int consumed = k;
+        for (; p < end; p += POLARITY_SIZE) {
+            final int data = b.getInt(p);
+            if ((data & 1) == 0) {
+                invalidEvents++;
+                continue;
+            }
+            final int ts = b.getInt(p + 4);
+            long t = base | ts;
+            if (ts < 0 || t < last) {
+                if (ts >= 0 && lenient) {
+                    nonMonotonicTimestamps++;
+                    t = last;
+                } else {
+                    pending = badTime(p, ts, t, last);
+                    consumed = (p - b.position()) / POLARITY_SIZE;
+                    break;
+                }
+            }
+            last = t;
+            ets[n] = t;
+            ex[n] = (data >>> 17) & 0x7FFF;
+            ey[n] = (data >>> 2) & 0x7FFF;
+            ep[n] = (byte) ((data >>> 1) & 1);
+            ef[n] = 0;
+            n++;
+        }
+        ev.size = n;
+        lastPolarityUs = last;
+        b.position(b.position() + consumed * POLARITY_SIZE);
+        remaining -= consumed;
+        return consumed;
+    }
+
+    private int decodeImu6(ImuBatch imu, int max) {
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        int k = Math.min(Math.min(remaining, max), b.remaining() / IMU6_SIZE);
+        final int end = p + k * IMU6_SIZE;
+        final long base = (long) tsOverflow << 31;
+        int consumed = k;
+        imu.ensureCapacity(imu.size + k);
+        int n = imu.size;
+        for (; p < end; p += IMU6_SIZE) {
+            if ((b.getInt(p) & 1) == 0) {
+                invalidEvents++;
+                continue;
+            }
+            final int ts = b.getInt(p + 4);
+            long t = base | ts;
+            if (ts < 0 || t < lastImuUs) {
+                if (ts >= 0 && lenient) {
+                    nonMonotonicTimestamps++;
+                    t = lastImuUs;
+                } else {
+                    pending = badTime(p, ts, t, lastImuUs);
+                    consumed = (p - b.position()) / IMU6_SIZE;
+                    break;
+                }
+            }
+            lastImuUs = t;
+            imu.timestampUs[n] = t;
+            imu.accelXG[n] = b.getFloat(p + 8);
+            imu.accelYG[n] = b.getFloat(p + 12);
+            imu.accelZG[n] = b.getFloat(p + 16);
+            imu.gyroXDegPerS[n] = b.getFloat(p + 20);
+            imu.gyroYDegPerS[n] = b.getFloat(p + 24);
+            imu.gyroZDegPerS[n] = b.getFloat(p + 28);
+            imu.temperatureC[n] = b.getFloat(p + 32);
+            n++;
+        }
+        imu.size = n;
+        b.position(b.position() + consumed * IMU6_SIZE);
+        remaining -= consumed;
+        return consumed;
+    }
+
+    private RecordingFormatException badTime(int p, int ts, long t, long last) {
+        if (ts < 0) {
+            return new RecordingFormatException(in.file, in.offsetOf(p), "negative event timestamp " + ts);
+        }
+        return new TimestampOrderException(in.file, in.offsetOf(p), "timestamp goes backwards from " + last + " to " + t
+                + " us within the " + typeName(type) + " stream");
+    }
+
+    @Override
+    public java.util.List<String> notes() {
+        java.util.List<String> notes = new java.util.ArrayList<>();
+        if (salvageNote != null) {
+            notes.add(salvageNote);
+        }
+        if (nonMonotonicTimestamps > 0) {
+            notes.add(String.format(java.util.Locale.ROOT, "%,d timestamp(s) repaired (clamped to the previous one of"
+                    + " their stream)", nonMonotonicTimestamps));
+        }
+        return notes;
+    }
+
+    /** One piece of a non-decoded packet as a self-contained packet (header with the piece's count). */
+    private int passThrough(RecordingChunk chunk, int max) {
+        ByteBuffer b = in.buf;
+        int p = b.position();
+        int k = Math.min(Math.min(remaining, max), Math.max(1, MAX_PIECE_BYTES / size));
+        k = Math.min(k, b.remaining() / size);
+        int bytes = k * size;
+        byte[] payload = new byte[PACKET_HEADER_BYTES + bytes];
+        ByteBuffer w = ByteBuffer.wrap(payload).order(ByteOrder.LITTLE_ENDIAN);
+        int valid = 0;
+        for (int e = 0; e < k; e++) {
+            valid += b.getInt(p + e * size) & 1;
+        }
+        w.putShort((short) type).putShort((short) source).putInt(size).putInt(tsOffset).putInt(tsOverflow)
+                .putInt(k).putInt(k).putInt(valid);
+        w.put(b.array(), b.arrayOffset() + p, bytes);
+        long t = ((long) tsOverflow << 31) | (b.getInt(p + tsOffset) & 0x7FFFFFFFL);
+        chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, typeName(type), source, t, payload));
+        b.position(p + bytes);
+        remaining -= k;
+        return k;
+    }
+
+    @Override
+    public void close() throws IOException {
+        in.close();
+    }
+}

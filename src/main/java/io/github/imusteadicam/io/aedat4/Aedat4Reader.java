@@ -1,0 +1,505 @@
+package io.github.imusteadicam.io.aedat4;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.imu.AxisMapping;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.io.ByteViews;
+import io.github.imusteadicam.io.ReaderOptions;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormatException;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingReader;
+import io.github.imusteadicam.io.TruncatedRecordingException;
+import java.io.EOFException;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.Arrays;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Streams an AEDAT 4.0 file (DV, dv-processing) packet by packet in bounded memory: one packet's
+ * compressed and decompressed bytes at a time, buffers reused.
+ *
+ * <p>Layout: {@code #!AER-DAT4.0\r\n}, uint32 LE header length, IOHeader flatbuffer (compression,
+ * dataTablePosition, infoNode XML), then packets of uint32 LE stream id, uint32 LE size and a compressed
+ * size-prefixed flatbuffer (EVTS, IMUS, TRIG, FRME ...), then from dataTablePosition on the compressed
+ * FileDataTable, which this reader does not need and skips.
+ *
+ * <p>What goes where in a {@link RecordingChunk}: events of the first EVTS stream into {@code events}
+ * (DV pixels already have x right, y down), samples of the first IMUS stream into {@code imu} (source
+ * axes, deg/s, g, deg C; magnetometer dropped), each trigger as a pass-through record of kind
+ * "trigger" (payload: the one-byte trigger type), each frame as kind "frame" and any other packet
+ * (further event or IMU streams, unknown types) as kind "packet", both with the decompressed flatbuffer
+ * as payload and the stream id, so that {@link Aedat4Writer} writes them back unchanged.
+ *
+ * <p>A packet may decompress to at most what a packet of its stream can hold ({@link Aedat4Stream#maxPacketBytes}),
+ * checked before the memory is allocated: a decompression bomb is refused, not decoded.
+ *
+ * <p>Damage is reported as {@link RecordingFormatException} with the packet's byte offset. Time order
+ * rule: within the event stream and within the IMU stream, timestamps must not decrease, across packets
+ * too (DV and dv-processing write every stream in time order; the stabilizer relies on it). A decrease
+ * is reported as damage at the packet that contains it. Equal timestamps are normal and accepted. The
+ * chunks before a damaged packet, and the packets of the current chunk before it, are delivered first;
+ * the following {@link #read} throws.
+ */
+public final class Aedat4Reader implements RecordingReader {
+    public static final String FORMAT = "AEDAT-4.0";
+    static final byte[] MAGIC = "#!AER-DAT4.0\r\n".getBytes(StandardCharsets.US_ASCII);
+    /** Larger header lengths or packet sizes are taken as damage. */
+    private static final int MAX_HEADER_BYTES = 64 * 1024 * 1024;
+
+    /** Reading options. */
+    public static final class Options {
+        boolean skipFrames;
+        int targetEventsPerChunk = 65_536;
+        int maxPacketsPerChunk = 64;
+        boolean salvage;
+
+        /** A file cut inside its last packet ends at the packet before (see {@link ReaderOptions#salvage()}). */
+        public Options salvage(boolean salvage) {
+            this.salvage = salvage;
+            return this;
+        }
+
+        /** Frame packets are skipped without being decompressed (saves time and memory). */
+        public Options skipFrames(boolean skip) {
+            this.skipFrames = skip;
+            return this;
+        }
+
+        /** A chunk ends after the packet that brings it to at least this many events. */
+        public Options targetEventsPerChunk(int n) {
+            if (n < 1) {
+                throw new IllegalArgumentException("targetEventsPerChunk must be >= 1, got " + n);
+            }
+            this.targetEventsPerChunk = n;
+            return this;
+        }
+
+        /** A chunk holds at most this many packets. */
+        public Options maxPacketsPerChunk(int n) {
+            if (n < 1) {
+                throw new IllegalArgumentException("maxPacketsPerChunk must be >= 1, got " + n);
+            }
+            this.maxPacketsPerChunk = n;
+            return this;
+        }
+    }
+
+    private final Path file;
+    private final FileChannel channel;
+    private final Options options;
+    private final long fileSizeBytes;
+    private final long dataEnd;
+    private final Aedat4Compression compression;
+    private final RecordingInfo info;
+    private final Map<Integer, Aedat4Stream> streams = new HashMap<>();
+    private final int eventStreamId;
+    private final int imuStreamId;
+    private final Aedat4PayloadCodec codec;
+    private final Aedat4FlatReader flat = new Aedat4FlatReader();
+    private final ByteBuffer packetHeader = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN);
+    private final Aedat4ByteSink raw = new Aedat4ByteSink(256 * 1024);
+    private byte[] compressed = new byte[256 * 1024];
+    private long position;
+    private long lastEventUs = Long.MIN_VALUE;
+    private long lastImuUs = Long.MIN_VALUE;
+    private RecordingFormatException failure;
+    private String salvageNote;
+
+    private Aedat4Reader(Path file, FileChannel channel, Options options) throws IOException {
+        this.file = file;
+        this.channel = channel;
+        this.options = options;
+        this.fileSizeBytes = channel.size();
+        if (fileSizeBytes == 0) {
+            throw new RecordingFormatException(file, 0, "empty file (0 bytes), not an AEDAT 4.0 recording");
+        }
+        byte[] start = readAt(0, (int) Math.min(fileSizeBytes, MAGIC.length + 4));
+        checkMagic(start);
+        if (start.length < MAGIC.length + 4) {
+            throw new RecordingFormatException(file, start.length, "file ends inside the header length field");
+        }
+        long headerLen = ByteBuffer.wrap(start, MAGIC.length, 4).order(ByteOrder.LITTLE_ENDIAN).getInt() & 0xFFFFFFFFL;
+        long headerStart = MAGIC.length + 4;
+        if (headerLen > MAX_HEADER_BYTES) {
+            throw new RecordingFormatException(file, MAGIC.length, "IOHeader length " + headerLen + " is not plausible");
+        }
+        if (headerStart + headerLen > fileSizeBytes) {
+            throw new RecordingFormatException(file, fileSizeBytes, "file ends inside the IOHeader (needs "
+                    + (headerStart + headerLen) + " bytes, has " + fileSizeBytes + ")");
+        }
+        byte[] header = readAt(headerStart, (int) headerLen);
+        Aedat4FlatReader h = new Aedat4FlatReader().wrap(header, header.length);
+        int code;
+        long tablePos;
+        String xml;
+        List<Aedat4Stream> list;
+        try {
+            int root = h.root(0);
+            code = h.intField(root, 0, 0);
+            tablePos = h.longField(root, 1, -1);
+            xml = h.string(root, 2);
+            if (xml == null) {
+                throw new Aedat4DataException("IOHeader has no stream description (infoNode)");
+            }
+            list = Aedat4InfoNode.parse(xml);
+        } catch (Aedat4DataException e) {
+            throw new RecordingFormatException(file, headerStart, "damaged IOHeader: " + e.getMessage(), e);
+        }
+        compression = Aedat4Compression.fromCode(code);
+        if (compression == null) {
+            throw new RecordingFormatException(file, headerStart, "unknown compression " + code + " in the IOHeader");
+        }
+        long dataStart = headerStart + headerLen;
+        if (tablePos != -1 && tablePos < dataStart) {
+            throw new RecordingFormatException(file, headerStart, "IOHeader's dataTablePosition " + tablePos
+                    + " lies before the first packet at " + dataStart);
+        }
+        // without a file table (a recording that was not closed) the packets run to the end of the file
+        dataEnd = tablePos == -1 ? fileSizeBytes : tablePos;
+        position = dataStart;
+        int ev = -1;
+        int im = -1;
+        Aedat4Stream eventStream = null;
+        boolean hasImu = false;
+        for (Aedat4Stream s : list) {
+            streams.put(s.id, s);
+            if (Aedat4Stream.EVENTS.equals(s.typeIdentifier()) && ev < 0) {
+                ev = s.id;
+                eventStream = s;
+            } else if (Aedat4Stream.IMU.equals(s.typeIdentifier()) && im < 0) {
+                im = s.id;
+                hasImu = true;
+            }
+        }
+        eventStreamId = ev;
+        imuStreamId = im;
+        String sensor = "";
+        if (eventStream != null) {
+            sensor = eventStream.source();
+        }
+        for (Aedat4Stream s : list) {
+            if (sensor.isEmpty()) {
+                sensor = s.source();
+            }
+        }
+        int w = eventStream != null ? eventStream.sizeX() : 0;
+        int hPx = eventStream != null ? eventStream.sizeY() : 0;
+        info = new RecordingInfo(FORMAT, sensor, w, hPx, hasImu, AxisMapping.DV_AEDAT4, 0, 0, xml);
+        codec = new Aedat4PayloadCodec(compression);
+    }
+
+    /** Opens {@code file} with the default options (frames passed through). */
+    public static RecordingReader open(Path file) throws IOException {
+        return open(file, new Options());
+    }
+
+    public static Aedat4Reader open(Path file, Options options) throws IOException {
+        FileChannel ch;
+        try {
+            ch = FileChannel.open(file, StandardOpenOption.READ);
+        } catch (NoSuchFileException e) {
+            throw new NoSuchFileException(file.toString(), null, "AEDAT 4.0 recording not found");
+        }
+        try {
+            return new Aedat4Reader(file, ch, options);
+        } catch (IOException | RuntimeException e) {
+            ch.close();
+            throw e;
+        }
+    }
+
+    @Override
+    public RecordingInfo info() {
+        return info;
+    }
+
+    /** The packet compression the IOHeader declares. */
+    public Aedat4Compression compression() {
+        return compression;
+    }
+
+    @Override
+    public long position() {
+        return position;
+    }
+
+    @Override
+    public List<String> notes() {
+        return salvageNote == null ? List.of() : List.of(salvageNote);
+    }
+
+    @Override
+    public boolean read(RecordingChunk chunk) throws IOException {
+        chunk.clear();
+        if (failure != null) {
+            throw failure;
+        }
+        int packets = 0;
+        while (position < dataEnd && packets < options.maxPacketsPerChunk
+                && chunk.events.size < options.targetEventsPerChunk) {
+            int events = chunk.events.size;
+            int imu = chunk.imu.size;
+            int pass = chunk.passThrough.size();
+            try {
+                if (readPacket(chunk)) {
+                    packets++;
+                }
+            } catch (RecordingFormatException e) {
+                // drop what the bad packet added; deliver the packets before it, then fail
+                chunk.events.size = events;
+                chunk.imu.size = imu;
+                while (chunk.passThrough.size() > pass) {
+                    chunk.passThrough.remove(chunk.passThrough.size() - 1);
+                }
+                if (options.salvage && e instanceof TruncatedRecordingException t) {
+                    // a salvaging read ends at the last complete packet
+                    salvageNote = t.salvageNote();
+                    position = dataEnd;
+                    return packets > 0;
+                }
+                failure = e;
+                if (packets > 0) {
+                    return true;
+                }
+                throw e;
+            }
+        }
+        return packets > 0;
+    }
+
+    /** Reads one packet; returns false if it was skipped (a frame with skipFrames) or held nothing. */
+    private boolean readPacket(RecordingChunk chunk) throws IOException {
+        long at = position;
+        // a file cut short (copy aborted, recorder crashed) still declares the table position it had
+        if (at + 8 > fileSizeBytes) {
+            throw new TruncatedRecordingException(file, at, "truncated packet header: the file ends "
+                    + (fileSizeBytes - at) + " bytes into the 8-byte header", fileSizeBytes - at);
+        }
+        if (at + 8 > dataEnd) {
+            throw new RecordingFormatException(file, at, "packet header runs into the file data table at " + dataEnd);
+        }
+        packetHeader.clear();
+        readFully(packetHeader, at);
+        int streamId = packetHeader.getInt(0);
+        int size = packetHeader.getInt(4);
+        long payloadAt = at + 8;
+        if (size < 0 || size > Aedat4PayloadCodec.MAX_PAYLOAD_BYTES) {
+            throw new RecordingFormatException(file, at, "packet size " + (size & 0xFFFFFFFFL) + " is not plausible");
+        }
+        Aedat4Stream stream = streams.get(streamId);
+        if (stream == null) {
+            throw new RecordingFormatException(file, at, "packet for stream id " + streamId + ", which the header does not declare");
+        }
+        String type = stream.typeIdentifier();
+        int limit = stream.maxPacketBytes();
+        // no codec expands a payload that holds at most limit bytes past limit + limit/255 + a frame header
+        if (size > limit + limit / 255 + 1024) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type,
+                    Aedat4SizeLimitException.compressedSize(size, limit)));
+        }
+        if (payloadAt + size > fileSizeBytes) {
+            throw new TruncatedRecordingException(file, at, "truncated packet payload: stream " + streamId + " packet of "
+                    + size + " bytes, the file ends after " + (fileSizeBytes - payloadAt), fileSizeBytes - at);
+        }
+        if (payloadAt + size > dataEnd) {
+            throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
+        }
+        if (options.skipFrames && Aedat4Stream.FRAME.equals(type)) {
+            position = payloadAt + size;
+            return false;
+        }
+        if (compressed.length < size) {
+            compressed = new byte[Math.max(size, compressed.length + (compressed.length >> 1))];
+        }
+        readFully(ByteBuffer.wrap(compressed, 0, size), payloadAt);
+        try {
+            int n = codec.decompress(compressed, 0, size, raw, limit);
+            flat.wrap(raw.buf, n);
+            if (n < 12) {
+                throw new Aedat4DataException("decompressed payload of " + n + " bytes is too short for a flatbuffer");
+            }
+            long prefix = flat.bb.getInt(0) & 0xFFFFFFFFL;
+            if (prefix > n - 4 || prefix < 8) {
+                throw new Aedat4DataException("flatbuffer size prefix " + prefix + " does not fit the " + n + " decompressed bytes");
+            }
+            flat.limit = (int) prefix + 4;
+            String id = flat.identifier(4);
+            if (!type.isEmpty() && !type.equals(id)) {
+                throw new Aedat4DataException("flatbuffer identifier '" + printable(id) + "' in a packet of stream " + streamId
+                        + ", which the header declares as '" + type + "'");
+            }
+            boolean content;
+            if (streamId == eventStreamId) {
+                content = decodeEvents(chunk.events);
+            } else if (streamId == imuStreamId) {
+                content = decodeImu(chunk.imu);
+            } else if (Aedat4Stream.TRIGGERS.equals(id)) {
+                content = decodeTriggers(chunk, streamId);
+            } else {
+                long t = Aedat4Stream.FRAME.equals(id) ? flat.longField(flat.root(4), 0, 0) : -1;
+                chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT,
+                        Aedat4Stream.FRAME.equals(id) ? "frame" : "packet", streamId, t, Arrays.copyOf(raw.buf, flat.limit)));
+                content = true;
+            }
+            position = payloadAt + size;
+            return content;
+        } catch (Aedat4SizeLimitException e) {
+            throw new RecordingFormatException(file, at, sizeLimitMessage(streamId, type, e), e);
+        } catch (Aedat4DataException e) {
+            throw new RecordingFormatException(file, at, "stream " + streamId + " (" + type + ") packet of " + size
+                    + " bytes: " + e.getMessage(), e);
+        }
+    }
+
+    private static String sizeLimitMessage(int streamId, String type, Aedat4SizeLimitException e) {
+        String holds = Aedat4Stream.FRAME.equals(type) ? "one frame of the stream's size"
+                : String.format("%,d events", Aedat4Stream.MAX_EVENTS_PER_PACKET);
+        return "stream " + streamId + " (" + type + ") packet refused: " + e.getMessage()
+                + " (a packet of this stream holds at most " + holds + "); damaged or a decompression bomb";
+    }
+
+    private boolean decodeEvents(EventBatch events) throws Aedat4DataException {
+        int root = flat.root(4);
+        int v = flat.vector(root, 0, Aedat4PacketEncoder.EVENT_BYTES);
+        if (v < 0) {
+            return false;
+        }
+        ByteBuffer bb = flat.bb;
+        int n = bb.getInt(v);
+        int base = events.size;
+        events.ensureCapacity(base + n);
+        long[] t = events.timestampUs;
+        int[] x = events.xPx;
+        int[] y = events.yPx;
+        byte[] pol = events.polarity;
+        byte[] flags = events.flags;
+        long last = lastEventUs;
+        int p = v + 4;
+        int bad = -1;
+        final byte[] a = bb.array(); // wraps raw.buf at offset 0
+        for (int i = 0; i < n; i++, p += Aedat4PacketEncoder.EVENT_BYTES) {
+            long ti = (long) ByteViews.LONG_LE.get(a, p);
+            if (ti < last) {
+                bad = i;
+                break;
+            }
+            last = ti;
+            int k = base + i;
+            t[k] = ti;
+            x[k] = (short) ByteViews.SHORT_LE.get(a, p + 8);
+            y[k] = (short) ByteViews.SHORT_LE.get(a, p + 10);
+            pol[k] = a[p + 12] != 0 ? (byte) 1 : 0;
+        }
+        Arrays.fill(flags, base, base + n, (byte) 0); // apart: a plain fill is cheaper than a store per event
+        if (bad >= 0) {
+            long prev = bad > 0 ? t[base + bad - 1] : lastEventUs;
+            throw new Aedat4DataException("event timestamps go back in time: event " + bad + " of " + n + " has t="
+                    + bb.getLong(v + 4 + bad * Aedat4PacketEncoder.EVENT_BYTES) + " us after t=" + prev + " us");
+        }
+        events.size = base + n;
+        lastEventUs = last;
+        return n > 0;
+    }
+
+    private boolean decodeImu(ImuBatch imu) throws Aedat4DataException {
+        int root = flat.root(4);
+        int v = flat.vector(root, 0, 4);
+        if (v < 0) {
+            return false;
+        }
+        int n = flat.bb.getInt(v);
+        int base = imu.size;
+        imu.ensureCapacity(base + n);
+        long last = lastImuUs;
+        for (int i = 0; i < n; i++) {
+            int e = flat.tableAt(v + 4 + 4 * i, "IMU sample " + i);
+            long t = flat.longField(e, 0, 0);
+            if (t < last) {
+                imu.size = base;
+                throw new Aedat4DataException("IMU timestamps go back in time: sample " + i + " of " + n + " has t=" + t
+                        + " us after t=" + last + " us");
+            }
+            last = t;
+            imu.add(t, flat.floatField(e, 5), flat.floatField(e, 6), flat.floatField(e, 7),
+                    flat.floatField(e, 2), flat.floatField(e, 3), flat.floatField(e, 4), flat.floatField(e, 1));
+        }
+        lastImuUs = last;
+        return n > 0;
+    }
+
+    private boolean decodeTriggers(RecordingChunk chunk, int streamId) throws Aedat4DataException {
+        int root = flat.root(4);
+        int v = flat.vector(root, 0, 4);
+        if (v < 0) {
+            return false;
+        }
+        int n = flat.bb.getInt(v);
+        int base = chunk.passThrough.size();
+        for (int i = 0; i < n; i++) {
+            int e = flat.tableAt(v + 4 + 4 * i, "trigger " + i);
+            chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, "trigger", streamId,
+                    flat.longField(e, 0, 0), new byte[] {flat.byteField(e, 1)}));
+        }
+        return chunk.passThrough.size() > base;
+    }
+
+    private void checkMagic(byte[] start) throws RecordingFormatException {
+        int n = Math.min(start.length, MAGIC.length);
+        byte[] prefix = "#!AER-DAT".getBytes(StandardCharsets.US_ASCII);
+        for (int i = 0; i < Math.min(n, prefix.length); i++) {
+            if (start[i] != prefix[i]) {
+                throw new RecordingFormatException(file, 0, "not an AEDAT file: it does not start with '#!AER-DAT4.0' (starts with '"
+                        + printable(new String(start, 0, Math.min(n, 12), StandardCharsets.ISO_8859_1)) + "')");
+            }
+        }
+        if (n < MAGIC.length) {
+            throw new RecordingFormatException(file, start.length, "file ends inside the '#!AER-DAT4.0' version line");
+        }
+        if (!Arrays.equals(start, 0, MAGIC.length, MAGIC, 0, MAGIC.length)) {
+            String version = new String(start, prefix.length, 3, StandardCharsets.ISO_8859_1);
+            throw new RecordingFormatException(file, prefix.length, "AEDAT version '" + printable(version)
+                    + "' (or a damaged version line); this reader reads AEDAT 4.0 only");
+        }
+    }
+
+    private static String printable(String s) {
+        StringBuilder sb = new StringBuilder();
+        for (char c : s.toCharArray()) {
+            sb.append(c >= 32 && c < 127 ? String.valueOf(c) : String.format("\\x%02x", (int) c));
+        }
+        return sb.toString();
+    }
+
+    private byte[] readAt(long pos, int n) throws IOException {
+        byte[] b = new byte[n];
+        readFully(ByteBuffer.wrap(b), pos);
+        return b;
+    }
+
+    private void readFully(ByteBuffer dst, long pos) throws IOException {
+        long p = pos;
+        while (dst.hasRemaining()) {
+            int r = channel.read(dst, p);
+            if (r < 0) {
+                throw new RecordingFormatException(file, p, "unexpected end of file", new EOFException());
+            }
+            p += r;
+        }
+    }
+
+    @Override
+    public void close() throws IOException {
+        codec.close();
+        channel.close();
+    }
+}

@@ -1,0 +1,396 @@
+package io.github.imusteadicam.io.aedat4;
+
+import io.github.imusteadicam.core.imu.AxisMapping;
+
+import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.io.ImuAxisConversion;
+import io.github.imusteadicam.io.Provenance;
+import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingInfo;
+import io.github.imusteadicam.io.RecordingWriter;
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Writes an AEDAT 4.0 file that DV and dv-processing 2.0.4 read: version line, IOHeader with the stream
+ * description XML, compressed packets, and at close the trailing FileDataTable (dv-processing seeks with
+ * it) whose position is then patched into the IOHeader.
+ *
+ * <p>Streams: when the {@link RecordingInfo} comes from an AEDAT 4.0 file ({@code format} "AEDAT-4.0"
+ * and its XML in {@code headerText}), its streams, ids and attributes are kept (only the compression
+ * attribute is changed), so frames and other pass-through packets go back into their own streams.
+ * Otherwise the file gets the streams dv-processing's MonoCameraWriter writes: 0 events (EVTS, sizeX,
+ * sizeY, source), 1 imu (IMUS), 2 triggers (TRIG), all with source = the sensor name.
+ *
+ * <p>What is written: events (packets of at most {@link Options#eventsPerPacket} events), IMU samples
+ * (gyro deg/s, accel g, temperature; magnetometer written as 0), AEDAT-4 triggers (re-packed into the
+ * trigger stream), AEDAT-4 frames and other AEDAT-4 packets (their payload unchanged, into their stream
+ * when this file declares that stream with the same type). Pass-through records of other formats, or of
+ * streams this file does not declare, are skipped and counted.
+ *
+ * <p>Events must have non-decreasing timestamps (within and across chunks) and x/y in int16 range, or
+ * {@link #write} throws an IOException: readers, this project's included, reject such files.
+ */
+public final class Aedat4Writer implements RecordingWriter {
+    /** Writing options. */
+    public static final class Options {
+        Aedat4Compression compression = Aedat4Compression.LZ4;
+        int eventsPerPacket = 16_384;
+        Provenance provenance = new Provenance();
+
+        public Options compression(Aedat4Compression c) {
+            this.compression = java.util.Objects.requireNonNull(c);
+            return this;
+        }
+
+        /** What made the file: string attributes "steadicam.KEY" of the event stream's info node. */
+        public Options provenance(Provenance p) {
+            this.provenance = java.util.Objects.requireNonNull(p);
+            return this;
+        }
+
+        public Options eventsPerPacket(int n) {
+            if (n < 1) {
+                throw new IllegalArgumentException("eventsPerPacket must be >= 1, got " + n);
+            }
+            this.eventsPerPacket = n;
+            return this;
+        }
+    }
+
+    private static final int IMU_PER_PACKET = 4096;
+    private static final int OUT_BUFFER_BYTES = 1 << 20;
+    private static final int DIRECT_WRITE_BYTES = 64 * 1024;
+
+    private final Path file;
+    private final FileChannel channel;
+    private final Options options;
+    private final Aedat4PayloadCodec codec;
+    private final Aedat4PacketEncoder encoder = new Aedat4PacketEncoder();
+    /** From the source's gyro axes to DV's: a file from another source must read back in the same camera frame. */
+    private final ImuAxisConversion axes;
+    private final Aedat4ByteSink raw = new Aedat4ByteSink(256 * 1024);
+    private final Aedat4ByteSink packed = new Aedat4ByteSink(256 * 1024);
+    private final ByteBuffer out = ByteBuffer.allocate(OUT_BUFFER_BYTES).order(ByteOrder.LITTLE_ENDIAN);
+    private final Aedat4FileTable table = new Aedat4FileTable();
+    private final Map<Integer, String> streamTypes = new HashMap<>();
+    private final int eventStreamId;
+    private final int imuStreamId;
+    private final int triggerStreamId;
+    private final long dataTablePositionAt;
+    private long filePos;
+    private long lastEventUs = Long.MIN_VALUE;
+    private long lastTimestampUs;
+    private long[] triggerUs = new long[64];
+    private byte[] triggerType = new byte[64];
+    private int triggers;
+    private long skipped;
+    /** Largest pixel coordinates that the file's array holds (unbounded when the size is unknown). */
+    private final int xMaxPx;
+    private final int yMaxPx;
+    private long skippedEvents;
+    private boolean closed;
+
+    private Aedat4Writer(Path file, FileChannel channel, RecordingInfo info, Options options) throws IOException {
+        this.file = file;
+        this.channel = channel;
+        this.options = options;
+        this.axes = ImuAxisConversion.between(info.gyroAxes(), AxisMapping.DV_AEDAT4);
+        this.xMaxPx = info.widthPx() > 0 ? info.widthPx() - 1 : Integer.MAX_VALUE;
+        this.yMaxPx = info.heightPx() > 0 ? info.heightPx() - 1 : Integer.MAX_VALUE;
+        Aedat4Compression c = options.compression;
+        List<Aedat4Stream> streams = adoptStreams(info, c);
+        String source = info.sensor() == null || info.sensor().isBlank() ? "unknown" : info.sensor();
+        if (streams == null) {
+            streams = new ArrayList<>();
+        }
+        int ev = find(streams, Aedat4Stream.EVENTS);
+        if (ev < 0) {
+            if (info.widthPx() <= 0 || info.heightPx() <= 0) {
+                throw new IllegalArgumentException("AEDAT 4.0 needs the sensor size for its event stream; got "
+                        + info.widthPx() + " x " + info.heightPx());
+            }
+            Aedat4Stream s = Aedat4Stream.create(nextId(streams), Aedat4Stream.EVENTS, "events",
+                    "Array of events (polarity ON/OFF).", source, c);
+            s.setInfo("sizeX", "int", Integer.toString(info.widthPx()));
+            s.setInfo("sizeY", "int", Integer.toString(info.heightPx()));
+            streams.add(s);
+            ev = s.id;
+        }
+        int im = find(streams, Aedat4Stream.IMU);
+        if (im < 0) {
+            Aedat4Stream s = Aedat4Stream.create(nextId(streams), Aedat4Stream.IMU, "imu",
+                    "Inertial Measurement Unit data samples.", source, c);
+            streams.add(s);
+            im = s.id;
+        }
+        int tr = find(streams, Aedat4Stream.TRIGGERS);
+        if (tr < 0) {
+            Aedat4Stream s = Aedat4Stream.create(nextId(streams), Aedat4Stream.TRIGGERS, "triggers",
+                    "External triggers and special signals.", source, c);
+            streams.add(s);
+            tr = s.id;
+        }
+        for (Aedat4Stream s : streams) {
+            if (s.id == ev) {
+                // a stabilized source's entries are replaced: an info node holds each key once
+                s.info.keySet().removeIf(k -> k.startsWith(Provenance.PREFIX));
+                options.provenance.entries().forEach((k, v) -> s.setInfo(Provenance.PREFIX + k, "string", v));
+            }
+        }
+        eventStreamId = ev;
+        imuStreamId = im;
+        triggerStreamId = tr;
+        for (Aedat4Stream s : streams) {
+            streamTypes.put(s.id, s.typeIdentifier());
+        }
+        Aedat4PacketEncoder.Header header;
+        try {
+            header = Aedat4PacketEncoder.header(c, Aedat4InfoNode.format(streams));
+        } catch (Aedat4DataException e) {
+            throw new IOException("could not build the IOHeader for " + file + ": " + e.getMessage(), e);
+        }
+        out.put(Aedat4Reader.MAGIC);
+        out.putInt(header.bytes().length);
+        filePos = out.position();
+        flushOut();
+        writeDirect(header.bytes(), 0, header.bytes().length);
+        dataTablePositionAt = Aedat4Reader.MAGIC.length + 4 + header.dataTablePositionOffset();
+        codec = new Aedat4PayloadCodec(c);
+    }
+
+    /** Creates {@code file} (replacing it) with LZ4 compression, as DV records by default. */
+    public static RecordingWriter create(Path file, RecordingInfo info) throws IOException {
+        return create(file, info, new Options());
+    }
+
+    public static Aedat4Writer create(Path file, RecordingInfo info, Options options) throws IOException {
+        FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.TRUNCATE_EXISTING,
+                StandardOpenOption.WRITE);
+        try {
+            return new Aedat4Writer(file, ch, info, options);
+        } catch (IOException | RuntimeException e) {
+            ch.close();
+            throw e;
+        }
+    }
+
+    private static List<Aedat4Stream> adoptStreams(RecordingInfo info, Aedat4Compression c) {
+        if (!Aedat4Reader.FORMAT.equals(info.format()) || info.headerText() == null || info.headerText().isBlank()) {
+            return null;
+        }
+        List<Aedat4Stream> streams;
+        try {
+            streams = Aedat4InfoNode.parse(info.headerText());
+        } catch (Aedat4DataException e) {
+            return null;
+        }
+        for (Aedat4Stream s : streams) {
+            s.set("compression", "string", c.xmlName);
+        }
+        return streams;
+    }
+
+    private static int find(List<Aedat4Stream> streams, String type) {
+        for (Aedat4Stream s : streams) {
+            if (type.equals(s.typeIdentifier())) {
+                return s.id;
+            }
+        }
+        return -1;
+    }
+
+    private static int nextId(List<Aedat4Stream> streams) {
+        int id = 0;
+        for (Aedat4Stream s : streams) {
+            id = Math.max(id, s.id + 1);
+        }
+        return id;
+    }
+
+    @Override
+    public void write(RecordingChunk chunk) throws IOException {
+        if (closed) {
+            throw new IOException("writer for " + file + " is closed");
+        }
+        writeEvents(chunk.events);
+        writeImu(chunk.imu);
+        for (RecordingChunk.PassThrough p : chunk.passThrough) {
+            if (!Aedat4Reader.FORMAT.equals(p.format())) {
+                skipped++;
+            } else if ("trigger".equals(p.kind()) && p.payload() != null && p.payload().length == 1) {
+                addTrigger(p.timestampUs(), p.payload()[0]);
+            } else if (("frame".equals(p.kind()) || "packet".equals(p.kind())) && declares(p)) {
+                long t = p.timestampUs() >= 0 ? p.timestampUs() : lastTimestampUs;
+                codec.compress(p.payload(), 0, p.payload().length, packed);
+                appendPacket(p.streamId(), 1, t, t);
+            } else {
+                skipped++;
+            }
+        }
+        flushTriggers();
+    }
+
+    /** A pass-through packet goes back only into a stream of the same type that this file declares. */
+    private boolean declares(RecordingChunk.PassThrough p) {
+        byte[] b = p.payload();
+        if (b == null || b.length < 12 || p.streamId() == eventStreamId || p.streamId() == imuStreamId) {
+            return false;
+        }
+        String type = streamTypes.get(p.streamId());
+        return type != null && type.length() == 4 && b[8] == type.charAt(0) && b[9] == type.charAt(1)
+                && b[10] == type.charAt(2) && b[11] == type.charAt(3);
+    }
+
+    private void writeEvents(EventBatch e) throws IOException {
+        int n = e.size;
+        for (int from = 0; from < n; from += options.eventsPerPacket) {
+            int to = Math.min(n, from + options.eventsPerPacket);
+            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, lastEventUs, raw);
+            if (!encoder.valid) {
+                throw invalidEvent(e, from, to);
+            }
+            lastEventUs = e.timestampUs[to - 1];
+            skippedEvents += (to - from) - written;
+            if (written > 0) {
+                codec.compress(raw.buf, 0, raw.size, packed);
+                appendPacket(eventStreamId, written, encoder.firstUs, encoder.lastUs);
+            }
+        }
+    }
+
+    /** The error for the first event of [from, to) that the encoder refused (out of order, or too wide). */
+    private IOException invalidEvent(EventBatch e, int from, int to) {
+        long last = lastEventUs;
+        for (int i = from; i < to; i++) {
+            long t = e.timestampUs[i];
+            int x = e.xPx[i];
+            int y = e.yPx[i];
+            if (t < last) {
+                return new IOException("event " + i + " of the chunk has t=" + t + " us, before t=" + last
+                        + " us; AEDAT 4.0 events must be in time order (" + file + ")");
+            }
+            if (Aedat4PacketEncoder.keptButTooWide(x, y, xMaxPx, yMaxPx)) {
+                return new IOException("event " + i + " at (" + x + ", " + y + ") does not fit AEDAT 4.0's int16 coordinates ("
+                        + file + ")");
+            }
+            last = t;
+        }
+        throw new IllegalStateException("the encoder refused events [" + from + ", " + to + ") that pass every check");
+    }
+
+    private void writeImu(ImuBatch imu) throws IOException {
+        for (int from = 0; from < imu.size; from += IMU_PER_PACKET) {
+            int to = Math.min(imu.size, from + IMU_PER_PACKET);
+            encoder.imu(imu, from, to, axes, raw);
+            codec.compress(raw.buf, 0, raw.size, packed);
+            appendPacket(imuStreamId, to - from, imu.timestampUs[from], imu.timestampUs[to - 1]);
+        }
+    }
+
+    private void addTrigger(long tUs, byte type) {
+        if (triggers == triggerUs.length) {
+            triggerUs = Arrays.copyOf(triggerUs, triggers * 2);
+            triggerType = Arrays.copyOf(triggerType, triggers * 2);
+        }
+        triggerUs[triggers] = tUs;
+        triggerType[triggers] = type;
+        triggers++;
+    }
+
+    private void flushTriggers() throws IOException {
+        if (triggers == 0) {
+            return;
+        }
+        encoder.triggers(triggerUs, triggerType, triggers, raw);
+        codec.compress(raw.buf, 0, raw.size, packed);
+        appendPacket(triggerStreamId, triggers, triggerUs[0], triggerUs[triggers - 1]);
+        triggers = 0;
+    }
+
+    /** Appends the packet in {@link #packed} with its 8-byte header and records it for the file table. */
+    private void appendPacket(int streamId, long elements, long tStartUs, long tEndUs) throws IOException {
+        if (out.remaining() < 8) {
+            flushOut();
+        }
+        out.putInt(streamId);
+        out.putInt(packed.size);
+        filePos += 8;
+        table.add(filePos, streamId, packed.size, elements, tStartUs, tEndUs);
+        writeBuffered(packed.buf, packed.size);
+        lastTimestampUs = Math.max(lastTimestampUs, tEndUs);
+    }
+
+    private void writeBuffered(byte[] b, int n) throws IOException {
+        // large payloads go straight to the file: one copy of every event packet less
+        if (n >= DIRECT_WRITE_BYTES || n > out.remaining()) {
+            flushOut();
+            if (n >= DIRECT_WRITE_BYTES) {
+                writeDirect(b, 0, n);
+                return;
+            }
+        }
+        out.put(b, 0, n);
+        filePos += n;
+    }
+
+    private void writeDirect(byte[] b, int off, int n) throws IOException {
+        ByteBuffer bb = ByteBuffer.wrap(b, off, n);
+        while (bb.hasRemaining()) {
+            channel.write(bb);
+        }
+        filePos += n;
+    }
+
+    private void flushOut() throws IOException {
+        out.flip();
+        while (out.hasRemaining()) {
+            channel.write(out);
+        }
+        out.clear();
+    }
+
+    @Override
+    public long skippedPassThrough() {
+        return skipped;
+    }
+
+    /** Events left out because they lie off the pixel array (a file cannot hold them). */
+    public long skippedEvents() {
+        return skippedEvents;
+    }
+
+    /** Writes the file data table, patches its position into the IOHeader and closes the file. */
+    @Override
+    public void close() throws IOException {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        try {
+            flushTriggers();
+            long tablePos = filePos;
+            encoder.fileTable(table, raw);
+            codec.compress(raw.buf, 0, raw.size, packed);
+            writeBuffered(packed.buf, packed.size);
+            flushOut();
+            ByteBuffer pos = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN).putLong(0, tablePos);
+            while (pos.hasRemaining()) {
+                channel.write(pos, dataTablePositionAt + pos.position());
+            }
+        } finally {
+            codec.close();
+            channel.close();
+        }
+    }
+}
