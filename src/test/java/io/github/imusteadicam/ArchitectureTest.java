@@ -73,6 +73,43 @@ class ArchitectureTest {
                 "com.google.flatbuffers", "net.jpountz", "com.github.luben", "com.google.gson")));
     }
 
+    /** The format packages use the core, io's shared part and the codec libraries, never each other. */
+    @Test
+    void formatPackagesDoNotDependOnEachOther() throws IOException {
+        String io = "io.github.imusteadicam.io.";
+        for (String f : List.of("aedat2", "aedat3", "aedat4")) {
+            assertTrue(Files.isDirectory(ROOT.resolve("io/" + f)), f);
+            List<String> bad = new ArrayList<>(violations("io/" + f, List.of("io.github.imusteadicam.core", io,
+                    "com.google.flatbuffers", "net.jpountz", "com.github.luben")));
+            for (String v : violations("io/" + f, List.of())) {
+                String ref = v.substring(v.lastIndexOf(": ") + 2);
+                boolean subPackage = ref.startsWith(io) && Character.isLowerCase(ref.charAt(io.length()));
+                if (subPackage && !ref.equals(io + f) && !ref.startsWith(io + f + ".")) {
+                    bad.add(v);
+                }
+            }
+            assertEquals(List.of(), bad, f);
+        }
+    }
+
+    /** Only RecordingFormat, io's front door, names the format packages; every other class goes through it. */
+    @Test
+    void onlyRecordingFormatNamesTheFormatPackages() throws IOException {
+        List<String> bad = new ArrayList<>();
+        for (String layer : List.of("io", "batch", "report", "cli", "jaer", "eval")) {
+            for (String v : violations(layer, List.of())) {
+                String file = v.substring(0, v.lastIndexOf(": "));
+                String ref = v.substring(v.lastIndexOf(": ") + 2);
+                boolean inFormatPackage = file.contains("/io/aedat");
+                if (ref.startsWith("io.github.imusteadicam.io.aedat") && !inFormatPackage
+                        && !file.endsWith("io/RecordingFormat.java")) {
+                    bad.add(v);
+                }
+            }
+        }
+        assertEquals(List.of(), bad);
+    }
+
     @Test
     void batchAndReportStayBelowTheCli() throws IOException {
         assertEquals(List.of(), violations("batch", List.of("io.github.imusteadicam.core", "io.github.imusteadicam.io",

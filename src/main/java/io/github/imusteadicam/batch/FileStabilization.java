@@ -12,6 +12,7 @@ import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.io.RecordingWriter;
@@ -35,7 +36,7 @@ public final class FileStabilization {
     /**
      * How to run.
      *
-     * @param outputFormat a format name for {@link RecordingFiles#create}, or null for the output's extension
+     * @param outputFormat a format name for {@link RecordingFormat#byName}, or null for the output's extension
      * @param configFor the stabilizer configuration for the recording's header
      * @param calibrationSegmentUs {start, end} relative to the first record, or null for none
      * @param passThroughWithoutImu copy the events unchanged when the recording has no IMU samples
@@ -73,9 +74,8 @@ public final class FileStabilization {
             throws IOException, StabilizationRefusedException {
         long start = System.nanoTime();
         List<String> notes = new ArrayList<>();
-        String inFormat = RecordingFiles.detectFormat(in);
-        String outFormat = s.outputFormat() != null ? RecordingFiles.normalizeFormat(s.outputFormat())
-                : RecordingFiles.formatForExtension(out);
+        String inFormat = RecordingFormat.detect(in).formatName();
+        RecordingFormat outFormat = RecordingFormat.byNameOrExtension(s.outputFormat(), out);
         long inBytes = Files.size(in);
         StabilizerConfig config;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
@@ -155,7 +155,7 @@ public final class FileStabilization {
         }
     }
 
-    private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
+    private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, RecordingFormat outFormat,
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
             throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
@@ -176,7 +176,7 @@ public final class FileStabilization {
             Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config);
             RecordingWriter w;
             try {
-                w = RecordingFiles.create(temp, r.info(), outFormat, made);
+                w = outFormat.create(temp, r.info(), made);
             } catch (IOException e) {
                 throw OutputFiles.outputFailure(out, e);
             }
@@ -243,7 +243,7 @@ public final class FileStabilization {
             stats.eventsOut = crop.eventsKept();
             notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
         }
-        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
+        return new StabilizationSummary(in, out, inFormat, outFormat.formatName(), inBytes, stats, passThrough - skipped, skipped,
                 readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
     }
 

@@ -4,7 +4,6 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.imu.ImuSampleCheck;
-import io.github.imusteadicam.io.aedat2.Aedat2Reader;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
@@ -112,9 +111,7 @@ public final class RecordingSurvey {
                     progressBytes.accept(r.position());
                 }
             }
-            if (r instanceof Aedat2Reader a2) {
-                s.droppedImuSamples = a2.droppedIncompleteImuSamples();
-            }
+            s.droppedImuSamples = r.droppedIncompleteImuSamples();
             s.readerNotes.addAll(r.notes());
         }
         s.quiet = quietest.verdict();

@@ -1,7 +1,7 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.OutputFiles;
-import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingFormat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -20,14 +20,7 @@ final class OutputPlan {
 
     /** The extension of a format name (for outputs named after their input). */
     static String extensionOf(String format) {
-        switch (RecordingFiles.normalizeFormat(format)) {
-            case RecordingFiles.AEDAT2:
-                return ".aedat";
-            case RecordingFiles.AEDAT3:
-                return ".aedat3";
-            default:
-                return ".aedat4";
-        }
+        return RecordingFormat.byName(format).extension();
     }
 
     /** {@code in}'s name without its extension, plus the suffix, plus the extension (of --format if given). */
@@ -50,7 +43,7 @@ final class OutputPlan {
         }
         if (format != null) {
             try {
-                RecordingFiles.normalizeFormat(format);
+                RecordingFormat.byName(format);
             } catch (IllegalArgumentException e) {
                 throw new UsageException(e.getMessage());
             }
@@ -85,7 +78,7 @@ final class OutputPlan {
             }
             if (format == null) {
                 try {
-                    RecordingFiles.formatForExtension(o);
+                    RecordingFormat.forExtension(o);
                 } catch (IllegalArgumentException e) {
                     throw new UsageException(e.getMessage() + " with --format");
                 }

@@ -5,7 +5,7 @@ import io.github.imusteadicam.batch.RunProvenance;
 import io.github.imusteadicam.batch.SimulatedRecordingReader;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
-import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingWriter;
 import io.github.imusteadicam.sim.CameraModel;
 import io.github.imusteadicam.sim.SimulationPresets;
@@ -67,7 +67,7 @@ public final class SimulateCommand implements Callable<Integer> {
         if (!(seconds > 0 && seconds <= 3600)) {
             throw new UsageException("--seconds must be in (0, 3600], got " + seconds);
         }
-        String fmt = format != null ? RecordingFiles.normalizeFormat(format) : RecordingFiles.formatForExtension(output);
+        RecordingFormat fmt = RecordingFormat.byNameOrExtension(format, output);
         Path parent = output.toAbsolutePath().getParent();
         if (!Files.isDirectory(parent)) {
             throw new UsageException("cannot write " + output + ": folder " + parent + " does not exist");
@@ -88,7 +88,7 @@ public final class SimulateCommand implements Callable<Integer> {
                 .put("simulator", String.format(Locale.ROOT, "preset %s, sensor %s, seed %d, %.3f s", preset, sensor, seed, seconds))
                 .put("camera", name + ", " + cam.widthPx() + "x" + cam.heightPx() + " px, simulated 6 mm lens");
         try (ProgressBar bar = ProgressBar.overTime(spec.commandLine().getErr(), us, progress || System.console() != null)) {
-            try (RecordingWriter w = RecordingFiles.create(temp, SimulatedRecordingReader.infoFor(cam, name), fmt, made)) {
+            try (RecordingWriter w = fmt.create(temp, SimulatedRecordingReader.infoFor(cam, name), made)) {
                 RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
                 sim.stream(c -> {
                     chunk.clear();

@@ -175,4 +175,14 @@ public final class ChannelInput implements Closeable {
     public void close() throws IOException {
         channel.close();
     }
+
+    /** The first 40 characters of {@code s}, each one outside printable ASCII as '?' (for error messages). */
+    public static String abbreviate(String s) {
+        StringBuilder sb = new StringBuilder();
+        for (int i = 0; i < s.length() && i < 40; i++) {
+            char c = s.charAt(i);
+            sb.append(c >= 32 && c < 127 ? c : '?');
+        }
+        return sb.toString();
+    }
 }

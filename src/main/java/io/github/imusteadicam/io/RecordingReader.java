@@ -30,4 +30,9 @@ public interface RecordingReader extends Closeable {
     default java.util.List<String> notes() {
         return java.util.List.of();
     }
+
+    /** IMU samples dropped because they were interrupted or cut by the end of the file (AEDAT-2 splits them into words). */
+    default long droppedIncompleteImuSamples() {
+        return 0;
+    }
 }

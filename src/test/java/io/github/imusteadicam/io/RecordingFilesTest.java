@@ -10,9 +10,13 @@ import io.github.imusteadicam.io.aedat2.Aedat2Reader;
 import io.github.imusteadicam.io.aedat2.Aedat2Writer;
 import io.github.imusteadicam.io.aedat3.Aedat3Reader;
 import io.github.imusteadicam.io.aedat3.Aedat3Writer;
+import io.github.imusteadicam.io.aedat4.Aedat4Reader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -28,11 +32,36 @@ class RecordingFilesTest {
 
     @Test
     void detectsFormatByMagicNotExtension() throws Exception {
-        assertEquals("AEDAT-2.0", RecordingFiles.detectFormat(file("a.bin", TestFiles.DAVIS240_HEADER)));
-        assertEquals("AEDAT-3.1", RecordingFiles.detectFormat(file("b.aedat", TestFiles.aedat3Header("DAVIS240C"))));
-        assertEquals("AEDAT-4.0", RecordingFiles.detectFormat(file("c.aedat", "#!AER-DAT4.0\r\n\0\0\0\0")));
+        assertEquals(RecordingFormat.AEDAT2, RecordingFormat.detect(file("a.bin", TestFiles.DAVIS240_HEADER)));
+        assertEquals(RecordingFormat.AEDAT3_1, RecordingFormat.detect(file("b.aedat", TestFiles.aedat3Header("DAVIS240C"))));
+        assertEquals(RecordingFormat.AEDAT4, RecordingFormat.detect(file("c.aedat", "#!AER-DAT4.0\r\n\0\0\0\0")));
         assertInstanceOf(Aedat2Reader.class, RecordingFiles.open(file("d.aedat3", TestFiles.DAVIS240_HEADER)));
         assertInstanceOf(Aedat3Reader.class, RecordingFiles.open(file("e.aedat", TestFiles.aedat3Header("DAVIS240C"))));
+    }
+
+    @Test
+    void eachFormatOwnsItsNameMagicAndExtension() throws Exception {
+        assertEquals(List.of("AEDAT-2.0", "AEDAT-3.1", "AEDAT-4.0"),
+                Arrays.stream(RecordingFormat.values()).map(RecordingFormat::formatName).toList());
+        assertEquals(List.of(".aedat", ".aedat3", ".aedat4"),
+                Arrays.stream(RecordingFormat.values()).map(RecordingFormat::extension).toList());
+        for (RecordingFormat f : RecordingFormat.values()) {
+            assertEquals(f, RecordingFormat.byName(f.formatName()), f.formatName());
+            assertEquals(f, RecordingFormat.forExtension(Path.of("clip" + f.extension().toUpperCase(Locale.ROOT))));
+            assertEquals(f, RecordingFormat.detect(file("m" + f.ordinal() + ".bin", f.magic() + "\r\n")));
+            assertEquals(f.formatName(), f.toString());
+        }
+        assertEquals(RecordingFormat.AEDAT3_1, RecordingFormat.byName(" aedat_3.1 "));
+        assertEquals(RecordingFormat.AEDAT4, RecordingFormat.byName("4"));
+        assertEquals(Aedat2Reader.FORMAT, RecordingFormat.AEDAT2.formatName());
+        assertEquals(Aedat3Reader.FORMAT, RecordingFormat.AEDAT3_1.formatName());
+        assertEquals(Aedat4Reader.FORMAT, RecordingFormat.AEDAT4.formatName());
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> RecordingFormat.byName("aedat5"));
+        assertEquals("unknown recording format 'aedat5' (known: AEDAT-2.0, AEDAT-3.1, AEDAT-4.0)", e.getMessage());
+        assertTrue(assertThrows(IllegalArgumentException.class, () -> RecordingFormat.forExtension(Path.of("a.dat")))
+                .getMessage().startsWith("cannot tell the format of 'a.dat' from its extension"));
+        assertEquals(RecordingFormat.AEDAT2, RecordingFormat.byNameOrExtension(null, Path.of("x.aedat")));
+        assertEquals(RecordingFormat.AEDAT4, RecordingFormat.byNameOrExtension("aedat4", Path.of("x.aedat")));
     }
 
     @Test

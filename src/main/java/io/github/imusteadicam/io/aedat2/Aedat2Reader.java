@@ -141,7 +141,7 @@ public final class Aedat2Reader implements RecordingReader {
         }
         String first = ChannelInput.firstLine(file).trim();
         if (!first.equals(MAGIC)) {
-            throw new RecordingFormatException(file, 0, "not an AEDAT 2.0 file: first line is '" + abbreviate(first)
+            throw new RecordingFormatException(file, 0, "not an AEDAT 2.0 file: first line is '" + ChannelInput.abbreviate(first)
                     + "', expected '" + MAGIC + "'");
         }
         List<String> lines = in.readHeaderLines(null);
@@ -223,7 +223,7 @@ public final class Aedat2Reader implements RecordingReader {
         return imuScaleSource;
     }
 
-    /** IMU samples dropped because they were interrupted or cut by the end of the file. */
+    @Override
     public long droppedIncompleteImuSamples() {
         return droppedIncompleteImuSamples;
     }
@@ -618,15 +618,6 @@ public final class Aedat2Reader implements RecordingReader {
             }
         }
         return -1;
-    }
-
-    public static String abbreviate(String s) {
-        StringBuilder sb = new StringBuilder();
-        for (int i = 0; i < s.length() && i < 40; i++) {
-            char c = s.charAt(i);
-            sb.append(c >= 32 && c < 127 ? c : '?');
-        }
-        return sb.toString();
     }
 
     @Override

@@ -12,7 +12,6 @@ import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.io.SensorModel;
 import io.github.imusteadicam.io.TimestampOrderException;
 import io.github.imusteadicam.io.TruncatedRecordingException;
-import io.github.imusteadicam.io.aedat2.Aedat2Reader;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -109,7 +108,7 @@ public final class Aedat3Reader implements RecordingReader {
         String first = ChannelInput.firstLine(file).trim();
         if (!first.equals(MAGIC)) {
             throw new RecordingFormatException(file, 0, "not an AEDAT 3.1 file: first line is '"
-                    + Aedat2Reader.abbreviate(first) + "', expected '" + MAGIC + "'");
+                    + ChannelInput.abbreviate(first) + "', expected '" + MAGIC + "'");
         }
         List<String> lines = in.readHeaderLines(END_HEADER);
         String sensor = "";
