@@ -275,10 +275,10 @@ public final class StabilizerOptions {
         return new CameraProvenance(focal, centre, bias, CameraProvenance.lensHints(headerText));
     }
 
-    /** Pixel pitch of a sensor of this size, from the presets (18.5 um when unknown). */
+    /** Pixel pitch of a sensor of this size, from the sensor registry (a DAVIS's 18.5 um when unknown). */
     public static double pitchForSize(int widthPx, int heightPx) {
         SensorPreset p = SensorPreset.forSize(widthPx, heightPx);
-        return p != null ? p.pixelPitchUm : 18.5;
+        return p != null ? p.pixelPitchUm : SensorPreset.DAVIS240.pixelPitchUm;
     }
 
     /** The --calibrate-from segment as {startUs, endUs} relative to the recording start, or null. */

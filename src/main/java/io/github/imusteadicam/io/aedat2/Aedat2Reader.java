@@ -1,6 +1,7 @@
 package io.github.imusteadicam.io.aedat2;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.ByteViews;
@@ -10,7 +11,6 @@ import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
-import io.github.imusteadicam.io.SensorModel;
 import io.github.imusteadicam.io.TimestampOrderException;
 import io.github.imusteadicam.io.TruncatedRecordingException;
 import java.io.IOException;
@@ -157,19 +157,19 @@ public final class Aedat2Reader implements RecordingReader {
         if (chip == null) {
             throw new RecordingFormatException(file, 0, "the header has no '# AEChip:' line, so the address layout is unknown");
         }
-        SensorModel model = SensorModel.byName(chip);
+        SensorPreset model = SensorPreset.aedatByName(chip);
         if (model == null) {
             throw new RecordingFormatException(file, 0, "unsupported AEChip '" + chip
                     + "' (known: DVS128, DAVIS240*, DVS240, DAVIS346*, Davis128, Davis208*, Davis640*)");
         }
-        dvs128 = model.dvs128Addresses();
-        xMax = model.widthPx() - 1;
-        yMax = model.heightPx() - 1;
+        dvs128 = model.dvs128Addresses;
+        xMax = model.widthPx - 1;
+        yMax = model.heightPx - 1;
 
         double g = 0;
         double a = 0;
         String src = "none (no IMU)";
-        if (model.hasImu()) {
+        if (model.hasImu) {
             Matcher m = GYRO_SCALE.matcher(header);
             int gi = m.find() ? indexOf(GYRO_FULL_SCALES_DEG_PER_S, Integer.parseInt(m.group(1))) : -1;
             Matcher ma = ACCEL_SCALE.matcher(header);
@@ -195,7 +195,7 @@ public final class Aedat2Reader implements RecordingReader {
         accelLsb = a;
         imuScaleSource = src;
         String simpleName = chip.substring(chip.lastIndexOf('.') + 1);
-        info = new RecordingInfo(FORMAT, simpleName, model.widthPx(), model.heightPx(), model.hasImu(),
+        info = new RecordingInfo(FORMAT, simpleName, model.widthPx, model.heightPx, model.hasImu,
                 AxisMapping.DAVIS_RAW, g, a, header);
     }
 

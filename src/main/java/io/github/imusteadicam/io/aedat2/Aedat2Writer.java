@@ -1,6 +1,7 @@
 package io.github.imusteadicam.io.aedat2;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.warp.EventWarper;
@@ -11,7 +12,6 @@ import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingWriter;
-import io.github.imusteadicam.io.SensorModel;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -51,14 +51,14 @@ public final class Aedat2Writer implements RecordingWriter {
 
     private Aedat2Writer(Path out, RecordingInfo info, Provenance provenance) throws IOException {
         String chipLine = null;
-        SensorModel model = null;
+        SensorPreset model = null;
         if (Aedat2Reader.FORMAT.equals(info.format()) && info.headerText() != null) {
             // keep the exact AEChip class of an AEDAT-2 source (e.g. Davis346red)
             for (String line : info.headerText().split("\n")) {
                 String l = line.length() > 1 ? line.substring(1).trim() : "";
                 if (l.startsWith("AEChip:")) {
                     String cls = l.substring("AEChip:".length()).trim();
-                    model = SensorModel.byName(cls);
+                    model = SensorPreset.aedatByName(cls);
                     if (model != null) {
                         chipLine = "# AEChip: " + cls;
                     }
@@ -67,22 +67,22 @@ public final class Aedat2Writer implements RecordingWriter {
             }
         }
         if (model == null) {
-            model = SensorModel.byName(info.sensor());
+            model = SensorPreset.aedatByName(info.sensor());
         }
         if (model == null) {
-            model = SensorModel.davisBySize(info.widthPx(), info.heightPx());
+            model = SensorPreset.davisBySize(info.widthPx(), info.heightPx());
         }
         if (model == null) {
             throw new IllegalArgumentException("cannot write AEDAT-2 for sensor '" + info.sensor() + "' "
                     + info.widthPx() + "x" + info.heightPx() + ": no jAER address layout known for it");
         }
         if (chipLine == null) {
-            chipLine = "# AEChip: " + model.jaerChipClass();
+            chipLine = "# AEChip: " + model.jaerChipClass;
         }
-        dvs128 = model.dvs128Addresses();
-        hasImu = model.hasImu();
-        xMax = model.widthPx() - 1;
-        yMax = model.heightPx() - 1;
+        dvs128 = model.dvs128Addresses;
+        hasImu = model.hasImu;
+        xMax = model.widthPx - 1;
+        yMax = model.heightPx - 1;
         int gi = scaleIndex(Aedat2Reader.GYRO_LSB_PER_DEG_PER_S, info.gyroLsbPerDegPerS(), 2);
         int ai = scaleIndex(Aedat2Reader.ACCEL_LSB_PER_G, info.accelLsbPerG(), 2);
         gyroLsb = Aedat2Reader.GYRO_LSB_PER_DEG_PER_S[gi];

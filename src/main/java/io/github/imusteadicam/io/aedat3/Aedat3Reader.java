@@ -1,6 +1,7 @@
 package io.github.imusteadicam.io.aedat3;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.ChannelInput;
@@ -9,7 +10,6 @@ import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
-import io.github.imusteadicam.io.SensorModel;
 import io.github.imusteadicam.io.TimestampOrderException;
 import io.github.imusteadicam.io.TruncatedRecordingException;
 import java.io.IOException;
@@ -132,12 +132,12 @@ public final class Aedat3Reader implements RecordingReader {
                 h = Integer.parseInt(s.group(2));
             }
         }
-        SensorModel model = SensorModel.byName(sensor);
+        SensorPreset model = SensorPreset.aedatByName(sensor);
         if (model != null) {
-            w = model.widthPx();
-            h = model.heightPx();
+            w = model.widthPx;
+            h = model.heightPx;
         }
-        boolean imu = model == null || model.hasImu();
+        boolean imu = model == null || model.hasImu;
         info = new RecordingInfo(FORMAT, sensor, w, h, imu, AxisMapping.DV_AEDAT4, 0, 0, String.join("\n", lines));
         imuExpected = imu;
     }

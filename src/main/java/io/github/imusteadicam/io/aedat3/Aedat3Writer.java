@@ -1,6 +1,7 @@
 package io.github.imusteadicam.io.aedat3;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.warp.EventWarper;
@@ -10,7 +11,6 @@ import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingWriter;
-import io.github.imusteadicam.io.SensorModel;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -39,17 +39,17 @@ public final class Aedat3Writer implements RecordingWriter {
     private long skippedEvents;
 
     private Aedat3Writer(Path out, RecordingInfo info, Provenance provenance) throws IOException {
-        SensorModel model = SensorModel.byName(info.sensor());
+        SensorPreset model = SensorPreset.aedatByName(info.sensor());
         if (model == null) {
-            model = SensorModel.davisBySize(info.widthPx(), info.heightPx());
+            model = SensorPreset.davisBySize(info.widthPx(), info.heightPx());
         }
-        String name = model != null ? model.caerName() : info.sensor() == null || info.sensor().isBlank()
+        String name = model != null ? model.caerName : info.sensor() == null || info.sensor().isBlank()
                 ? "UNKNOWN" : info.sensor().trim();
-        if (Aedat3Reader.FORMAT.equals(info.format()) && model != null && SensorModel.byName(info.sensor()) == model) {
+        if (Aedat3Reader.FORMAT.equals(info.format()) && model != null && SensorPreset.aedatByName(info.sensor()) == model) {
             name = info.sensor().trim(); // keep e.g. DAVIS346Cbsi as cAER wrote it
         }
-        widthPx = model != null ? model.widthPx() : info.widthPx();
-        heightPx = model != null ? model.heightPx() : info.heightPx();
+        widthPx = model != null ? model.widthPx : info.widthPx();
+        heightPx = model != null ? model.heightPx : info.heightPx();
         if (widthPx > 0x7FFF || heightPx > 0x7FFF) {
             throw new IllegalArgumentException("AEDAT-3.1 addresses have 15 bits; sensor is " + widthPx + "x" + heightPx);
         }
