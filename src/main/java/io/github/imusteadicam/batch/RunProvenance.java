@@ -2,13 +2,13 @@ package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraGeometry;
-import io.github.imusteadicam.core.camera.ParameterSource;
+import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.CameraProvenance.Parameter;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingInfo;
 import java.nio.file.Path;
 import java.time.Instant;
 import java.time.temporal.ChronoUnit;
-import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -17,17 +17,11 @@ import java.util.Map;
 /**
  * What one command run writes into each of its outputs: the tool and version, the command line and the
  * time (shared by all files), then per file the input, the camera model and the calibration in force,
- * each parameter with its {@link ParameterSource}. New parameters are added as further keys.
+ * each parameter with its source as {@link CameraProvenance} records it. New parameters are added as further keys.
  */
 public final class RunProvenance {
-    /** The parameters whose source is recorded. */
-    public enum Parameter {
-        FOCAL_LENGTH, PRINCIPAL_POINT, GYRO_BIAS, AXES
-    }
-
     private final Provenance shared;
-    private final Map<Parameter, ParameterSource> sources = new EnumMap<>(Parameter.class);
-    private final Map<Parameter, String> details = new EnumMap<>(Parameter.class);
+    private CameraProvenance sources = CameraProvenance.defaults();
 
     private RunProvenance(Provenance shared) {
         this.shared = shared;
@@ -48,19 +42,14 @@ public final class RunProvenance {
         return v != null ? v : "development";
     }
 
-    /** Says where a parameter came from; {@code detail} (e.g. the option given) may be null. Unset ones are defaults. */
-    public RunProvenance source(Parameter p, ParameterSource source, String detail) {
-        sources.put(p, source);
-        if (detail != null) {
-            details.put(p, detail);
-        } else {
-            details.remove(p);
-        }
+    /** Where the camera and IMU parameters of this run came from. */
+    public RunProvenance sources(CameraProvenance cameraSources) {
+        sources = cameraSources;
         return this;
     }
 
-    public ParameterSource sourceOf(Parameter p) {
-        return sources.getOrDefault(p, ParameterSource.DEFAULT);
+    public CameraProvenance sources() {
+        return sources;
     }
 
     /** The shared entries only (tool, command, time). */
@@ -92,8 +81,7 @@ public final class RunProvenance {
     }
 
     private String said(Parameter p) {
-        String d = details.get(p);
-        return sourceOf(p).label() + (d != null ? ": " + d : "");
+        return sources.said(p);
     }
 
     private static String number(double v) {

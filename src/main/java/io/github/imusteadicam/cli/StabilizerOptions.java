@@ -6,6 +6,7 @@ import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.CameraProvenance.Parameter;
 import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
@@ -219,37 +220,10 @@ public final class StabilizerOptions {
 
     /**
      * What a run of {@code spec}'s command writes into its outputs: the command line, and the source of
-     * each camera and calibration parameter (a user setting when its option was given).
+     * each camera and calibration parameter ({@link #provenance(String)}).
      */
     public RunProvenance provenance(CommandLine.Model.CommandSpec spec) {
-        CommandLine.ParseResult pr = spec.commandLine().getParseResult();
-        RunProvenance p = RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs());
-        if (calibrationFile != null) {
-            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
-        } else if (pr.hasMatchedOption("--fx") || pr.hasMatchedOption("--fy")) {
-            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--fx/--fy");
-        } else if (pr.hasMatchedOption("--focal-mm")) {
-            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.USER, "--focal-mm " + focalMm);
-        } else {
-            p.source(RunProvenance.Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, CameraGeometry.DEFAULT_FOCAL_LENGTH_MM + " mm lens");
-        }
-        if (calibrationFile != null) {
-            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
-        } else if (pr.hasMatchedOption("--cx") || pr.hasMatchedOption("--cy")) {
-            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.USER, "--cx/--cy");
-        } else {
-            p.source(RunProvenance.Parameter.PRINCIPAL_POINT, ParameterSource.DEFAULT, "array centre");
-        }
-        if (biasDegPerS != null) {
-            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.USER, "--bias");
-        } else if (calibrateFrom != null) {
-            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.ESTIMATED, "--calibrate-from " + calibrateFrom);
-        } else {
-            p.source(RunProvenance.Parameter.GYRO_BIAS, ParameterSource.DEFAULT, "none subtracted");
-        }
-        p.source(RunProvenance.Parameter.AXES, axes != null ? ParameterSource.USER : ParameterSource.DEFAULT,
-                axes != null ? "--axes" : "for the file format");
-        return p;
+        return RunProvenance.of(spec.root().commandLine().getParseResult().originalArgs()).sources(provenance((String) null));
     }
 
     /** The mode asked for, else the batch default of the core. */
@@ -266,13 +240,34 @@ public final class StabilizerOptions {
         boolean fromFile = calibration != null;
         boolean biasFromFile = fromFile && calibration.calibration().parameters()
                 .contains(io.github.imusteadicam.core.calibration.CameraCalibration.Parameter.GYRO_BIAS);
-        ParameterSource focal = fromFile ? ParameterSource.CALIBRATION_FILE
-                : focalMm != null || fxPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
-        ParameterSource centre = fromFile ? ParameterSource.CALIBRATION_FILE
-                : cxPx != null || cyPx != null ? ParameterSource.USER : ParameterSource.DEFAULT;
-        ParameterSource bias = biasFromFile ? ParameterSource.CALIBRATION_FILE : biasDegPerS != null ? ParameterSource.USER
-                : calibrateFrom != null ? ParameterSource.ESTIMATED : ParameterSource.DEFAULT;
-        return new CameraProvenance(focal, centre, bias, CameraProvenance.lensHints(headerText));
+        CameraProvenance p = CameraProvenance.defaults().withHints(CameraProvenance.lensHints(headerText));
+        if (fromFile) {
+            p = p.with(Parameter.FOCAL_LENGTH, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
+        } else if (fxPx != null || fyPx != null) {
+            p = p.with(Parameter.FOCAL_LENGTH, ParameterSource.USER, "--fx/--fy");
+        } else if (focalMm != null) {
+            p = p.with(Parameter.FOCAL_LENGTH, ParameterSource.USER, "--focal-mm " + focalMm);
+        } else {
+            p = p.with(Parameter.FOCAL_LENGTH, ParameterSource.DEFAULT, CameraGeometry.DEFAULT_FOCAL_LENGTH_MM + " mm lens");
+        }
+        if (fromFile) {
+            p = p.with(Parameter.PRINCIPAL_POINT, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
+        } else if (cxPx != null || cyPx != null) {
+            p = p.with(Parameter.PRINCIPAL_POINT, ParameterSource.USER, "--cx/--cy");
+        } else {
+            p = p.with(Parameter.PRINCIPAL_POINT, ParameterSource.DEFAULT, "array centre");
+        }
+        if (biasFromFile) {
+            p = p.with(Parameter.GYRO_BIAS, ParameterSource.CALIBRATION_FILE, calibrationFile.toString());
+        } else if (biasDegPerS != null) {
+            p = p.with(Parameter.GYRO_BIAS, ParameterSource.USER, "--bias");
+        } else if (calibrateFrom != null) {
+            p = p.with(Parameter.GYRO_BIAS, ParameterSource.ESTIMATED, "--calibrate-from " + calibrateFrom);
+        } else {
+            p = p.with(Parameter.GYRO_BIAS, ParameterSource.DEFAULT, "none subtracted");
+        }
+        return p.with(Parameter.AXES, axes != null ? ParameterSource.USER : ParameterSource.DEFAULT,
+                axes != null ? "--axes" : "for the file format");
     }
 
     /** Pixel pitch of a sensor of this size, from the sensor registry (a DAVIS's 18.5 um when unknown). */

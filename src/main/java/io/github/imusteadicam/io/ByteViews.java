@@ -5,9 +5,8 @@ import java.lang.invoke.VarHandle;
 import java.nio.ByteOrder;
 
 /**
- * int, long and short views of a byte[] for the per-event decode and encode loops: each access is one
- * intrinsic load or store, where a heap ByteBuffer's absolute get/put costs range and scope checks
- * per call on JDK 17 (measured: a quarter of the AEDAT-2 reader's time).
+ * int, long and short views of a byte[] for the per-event decode and encode loops, shared by the format
+ * packages: each access is one intrinsic load or store, without a heap ByteBuffer's per-call checks.
  */
 public final class ByteViews {
     public static final VarHandle INT_BE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.BIG_ENDIAN);

@@ -1,29 +1,94 @@
 package io.github.imusteadicam.core.camera;
 
 import io.github.imusteadicam.core.StabilizerConfig;
+import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
 /**
- * Where the focal length, the principal point and the gyro bias in force came from, plus what a file
- * header hinted (shown, never applied), so that every summary, report and status can say it.
- *
- * @param focal source of the focal length
- * @param centre source of the principal point
- * @param bias source of the gyro bias
- * @param hints header lines that name a lens (e.g. another filter's preference), for the user to judge
+ * The one record of where each camera and IMU parameter in force came from (with what said so, e.g. the
+ * option given), plus what a file header hinted (shown, never applied). Summaries, reports, the filter's
+ * status and the provenance written into file headers all read it.
  */
-public record CameraProvenance(ParameterSource focal, ParameterSource centre, ParameterSource bias, List<String> hints) {
+public final class CameraProvenance {
+    /** The parameters whose source is recorded. */
+    public enum Parameter {
+        FOCAL_LENGTH, PRINCIPAL_POINT, GYRO_BIAS, AXES
+    }
 
-    public CameraProvenance {
-        hints = List.copyOf(hints);
+    private final Map<Parameter, ParameterSource> sources;
+    private final Map<Parameter, String> details;
+    private final List<String> hints;
+
+    private CameraProvenance(Map<Parameter, ParameterSource> sources, Map<Parameter, String> details, List<String> hints) {
+        this.sources = sources;
+        this.details = details;
+        this.hints = List.copyOf(hints);
+    }
+
+    /**
+     * @param focal source of the focal length
+     * @param centre source of the principal point
+     * @param bias source of the gyro bias
+     * @param hints header lines that name a lens (e.g. another filter's preference), for the user to judge
+     */
+    public CameraProvenance(ParameterSource focal, ParameterSource centre, ParameterSource bias, List<String> hints) {
+        this(new EnumMap<>(Map.of(Parameter.FOCAL_LENGTH, focal, Parameter.PRINCIPAL_POINT, centre, Parameter.GYRO_BIAS, bias)),
+                new EnumMap<>(Parameter.class), hints);
     }
 
     /** Everything the project's default. */
     public static CameraProvenance defaults() {
         return new CameraProvenance(ParameterSource.DEFAULT, ParameterSource.DEFAULT, ParameterSource.DEFAULT, List.of());
+    }
+
+    /** A copy in which {@code p} came from {@code source}; {@code detail} (e.g. the option given) may be null. */
+    public CameraProvenance with(Parameter p, ParameterSource source, String detail) {
+        Map<Parameter, ParameterSource> s = new EnumMap<>(Parameter.class);
+        s.putAll(sources);
+        s.put(p, source);
+        Map<Parameter, String> d = new EnumMap<>(Parameter.class);
+        d.putAll(details);
+        if (detail != null) {
+            d.put(p, detail);
+        } else {
+            d.remove(p);
+        }
+        return new CameraProvenance(s, d, hints);
+    }
+
+    /** A copy with these header hints. */
+    public CameraProvenance withHints(List<String> headerHints) {
+        return new CameraProvenance(sources, details, headerHints);
+    }
+
+    /** Where {@code p} came from; a parameter never set is the default. */
+    public ParameterSource sourceOf(Parameter p) {
+        return sources.getOrDefault(p, ParameterSource.DEFAULT);
+    }
+
+    /** The source's label, then ": " and the detail when there is one, e.g. "user setting: --fx/--fy". */
+    public String said(Parameter p) {
+        String d = details.get(p);
+        return sourceOf(p).label() + (d != null ? ": " + d : "");
+    }
+
+    public ParameterSource focal() {
+        return sourceOf(Parameter.FOCAL_LENGTH);
+    }
+
+    public ParameterSource centre() {
+        return sourceOf(Parameter.PRINCIPAL_POINT);
+    }
+
+    public ParameterSource bias() {
+        return sourceOf(Parameter.GYRO_BIAS);
+    }
+
+    public List<String> hints() {
+        return hints;
     }
 
     /**
@@ -36,7 +101,7 @@ public record CameraProvenance(ParameterSource focal, ParameterSource centre, Pa
         String mm = pixelPitchUm > 0 ? String.format(Locale.ROOT, " (%.2f mm at %.1f um)", g.fxPx() * pixelPitchUm / 1000.0, pixelPitchUm) : "";
         String fy = g.fyPx() != g.fxPx() ? String.format(Locale.ROOT, ", fy %.1f px", g.fyPx()) : "";
         String s = String.format(Locale.ROOT, "focal length %.1f px%s%s: %s; centre (%.1f, %.1f) px: %s; gyro bias (%.3f, %.3f, %.3f) deg/s: %s",
-                g.fxPx(), mm, fy, focal.label(), g.cxPx(), g.cyPx(), centre.label(), b[0], b[1], b[2], bias.label());
+                g.fxPx(), mm, fy, focal().label(), g.cxPx(), g.cyPx(), centre().label(), b[0], b[1], b[2], bias().label());
         if (!hints.isEmpty()) {
             s += "; header hints (not applied): " + String.join(", ", hints);
         }
@@ -49,12 +114,12 @@ public record CameraProvenance(ParameterSource focal, ParameterSource centre, Pa
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("fxPx", g.fxPx());
         m.put("fyPx", g.fyPx());
-        m.put("focalSource", focal.label());
+        m.put("focalSource", focal().label());
         m.put("cxPx", g.cxPx());
         m.put("cyPx", g.cyPx());
-        m.put("centreSource", centre.label());
+        m.put("centreSource", centre().label());
         m.put("gyroBiasDegPerS", c.biasDegPerS());
-        m.put("biasSource", bias.label());
+        m.put("biasSource", bias().label());
         m.put("headerHints", hints);
         return m;
     }
