@@ -46,6 +46,12 @@ class StabilizeCalibrationTest {
                 + "IMU-to-camera rotation, gyro bias, IMU time offset from the calibration file"), b.out());
         assertTrue(b.out().contains("fx=200.00"), b.out());
         assertFalse(a.out().contains("calibration file"), a.out());
+        // the header and the summary name the same source for the file's gyro bias
+        String header = new String(Files.readAllBytes(calibrated), java.nio.charset.StandardCharsets.ISO_8859_1);
+        assertTrue(header.contains("# steadicam.imu.gyroBiasDegPerS: 0.5000 0.0000 0.0000 (calibration file: " + cal + ")"),
+                header.substring(0, Math.min(header.length(), 4000)));
+        assertTrue(header.contains("# steadicam.camera.focalLengthPx: 200.00 201.00 (calibration file: " + cal + ")"));
+        assertTrue(b.out().contains("deg/s: calibration file"), b.out());
         FileContents pa = FileContents.read(plain);
         FileContents pb = FileContents.read(calibrated);
         assertFalse(Arrays.equals(Arrays.copyOf(pa.events.xPx, pa.events.size), Arrays.copyOf(pb.events.xPx, pb.events.size)),
