@@ -65,11 +65,16 @@ class LauncherIT {
         assertTrue(missing.err().contains("JAVA_HOME is " + tmp.resolve("nothing")), missing.err());
     }
 
-    /** JDK 25 warns about native access unless it is allowed: an AEDAT-4 command through the launcher prints none. */
+    /**
+     * JDK 25 warns about native access unless it is allowed: an AEDAT-4 command through the launcher prints none.
+     * The JDK 25 is the one $JAVA25_HOME names; without it the case is skipped.
+     */
     @Test
     void noRestrictedMethodWarningsOnJdk25() throws Exception {
-        Path jdk25 = Path.of("/usr/lib/jvm/temurin-25-jdk-amd64");
-        Assumptions.assumeTrue(Files.isExecutable(jdk25.resolve("bin/java")), "no JDK 25 at " + jdk25);
+        String home = System.getenv("JAVA25_HOME");
+        Assumptions.assumeTrue(home != null && !home.isBlank(), "JAVA25_HOME is not set: set it to a JDK 25 folder to run this case");
+        Path jdk25 = Path.of(home);
+        assertTrue(Files.isExecutable(jdk25.resolve("bin/java")), "JAVA25_HOME is " + jdk25 + ", which has no bin/java");
         Path out = tmp.resolve("s.aedat4");
         Run sim = run(Map.of("JAVA_HOME", jdk25.toString()), "simulate", "--preset", "fig5", "--seconds", "0.05", "-o", out.toString());
         assertEquals(0, sim.code(), sim.err());
