@@ -128,6 +128,39 @@ public class WarpBenchmark {
     }
 
     /**
+     * Baseline for the "within 3x of a plain array copy" target: the least memory work of a warp on
+     * this batch, the x and y arrays copied whole (from the pristine copies into the batch).
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public int copyCoordinates() {
+        System.arraycopy(pristineX, 0, batch.xPx, 0, EVENTS);
+        System.arraycopy(pristineY, 0, batch.yPx, 0, EVENTS);
+        return batch.size;
+    }
+
+    /**
+     * Baseline as above that also reads every timestamp, as the per-event warp does: one loop reading
+     * t, x, y and writing x, y.
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public long copyCoordinatesReadingTimestamps() {
+        final long[] ts = batch.timestampUs;
+        final int[] srcX = pristineX;
+        final int[] srcY = pristineY;
+        final int[] xs = batch.xPx;
+        final int[] ys = batch.yPx;
+        long t = 0;
+        for (int i = 0; i < EVENTS; i++) {
+            t ^= ts[i];
+            xs[i] = srcX[i];
+            ys[i] = srcY[i];
+        }
+        return t;
+    }
+
+    /**
      * For scale: a straightforward per-event interpolated homography (the newest IMU interval's
      * coefficients, Math.floor rounding, a division and a branch per event), as a first version would
      * be written. Not the product's code.
