@@ -146,18 +146,7 @@ public class WarpBenchmark {
     @Benchmark
     @OperationsPerInvocation(EVENTS)
     public long copyCoordinatesReadingTimestamps() {
-        final long[] ts = batch.timestampUs;
-        final int[] srcX = pristineX;
-        final int[] srcY = pristineY;
-        final int[] xs = batch.xPx;
-        final int[] ys = batch.yPx;
-        long t = 0;
-        for (int i = 0; i < EVENTS; i++) {
-            t ^= ts[i];
-            xs[i] = srcX[i];
-            ys[i] = srcY[i];
-        }
-        return t;
+        return CopyBaseline.copyReadingTimestamps(batch.timestampUs, pristineX, pristineY, batch.xPx, batch.yPx, EVENTS);
     }
 
     /**
