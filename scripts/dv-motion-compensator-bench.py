@@ -82,7 +82,7 @@ def dv_round(resolution, focal_px, events, transforms, slice_us):
     slices = []
     t = t0
     while t <= t_end:
-        slices.append(events.sliceTime(t, t + slice_us))
+        slices.append(events.sliceTime(t, min(t + slice_us, t_end + 1)))
         t += slice_us
     wall = cpu = proc = pose_wall = 0
     next_pose = 0

@@ -3,6 +3,7 @@ package io.github.imusteadicam.bench;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
@@ -24,8 +25,9 @@ import java.util.Locale;
  * with dv-processing's MotionCompensator (scripts/dv-motion-compensator-bench.py runs both): every
  * event of the file, in slices of a given duration (default 10 ms), warped in place with the IMU loaded
  * beforehand; wall and thread CPU time per round, and the thread CPU time of {@link CopyBaseline} on the
- * same slices after each warp; medians printed as one line per model.
- * {@code java -cp target/benchmarks.jar io.github.imusteadicam.bench.FileWarpTimingMain FILE [sliceUs] [rounds]}
+ * same slices after each warp; medians printed as one line per model. {@code dv} puts WarpBenchmark's lens
+ * (the DV fixture's, k1 = -0.35) in front.
+ * {@code java -cp target/benchmarks.jar io.github.imusteadicam.bench.FileWarpTimingMain FILE [sliceUs] [rounds] [none|dv]}
  */
 public final class FileWarpTimingMain {
     private FileWarpTimingMain() {}
@@ -34,6 +36,7 @@ public final class FileWarpTimingMain {
         Path file = Path.of(args[0]);
         long sliceUs = args.length > 1 ? Long.parseLong(args[1]) : 10_000;
         int rounds = args.length > 2 ? Integer.parseInt(args[2]) : 21;
+        boolean dvLens = args.length > 3 && args[3].equals("dv");
         EventBatch all = new EventBatch(1 << 16);
         ImuBatch imu = new ImuBatch(1 << 12);
         AxisMapping axes;
@@ -57,7 +60,8 @@ public final class FileWarpTimingMain {
         for (WarpModel model : new WarpModel[] {WarpModel.PAPER, WarpModel.ROTATION}) {
             Stabilizer st = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0)).setWarpModel(model)
                     .setIntegration(model == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
-                    .setOffArrayPolicy(OffArrayPolicy.FLAG).setMaxTimingErrorPx(0.1).setAxisMapping(axes));
+                    .setOffArrayPolicy(OffArrayPolicy.FLAG).setMaxTimingErrorPx(0.1).setAxisMapping(axes)
+                    .setLensDistortion(dvLens ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0) : LensDistortion.NONE));
             st.addImu(imu);
             EventBatch[] work = new EventBatch[bounds.length - 1];
             int[][] srcX = new int[work.length][];
@@ -102,8 +106,8 @@ public final class FileWarpTimingMain {
                     copyCpu[r] = k / (double) all.size;
                 }
             }
-            System.out.printf(Locale.ROOT, "core %-8s %d events, %d IMU samples, %d slices of %d us: wall %.2f ns/event, "
-                    + "thread CPU %.2f ns/event; copy baseline thread CPU %.2f ns/event (medians of %d rounds)%s%n", model, all.size,
+            System.out.printf(Locale.ROOT, "core %-8s%s %d events, %d IMU samples, %d slices of %d us: wall %.2f ns/event, "
+                    + "thread CPU %.2f ns/event; copy baseline thread CPU %.2f ns/event (medians of %d rounds)%s%n", model, dvLens ? " lens dv" : "", all.size,
                     imu.size, bounds.length - 1, sliceUs, median(wall), median(cpu), median(copyCpu), rounds, sink == 42 ? " " : "");
         }
     }
