@@ -134,7 +134,9 @@ def main():
               "%d events in, %d out" % (r + 1, w, c, pc, p, n, out), flush=True)
         res = subprocess.run([a.java, "--enable-native-access=ALL-UNNAMED", "-cp", a.classpath,
                               "io.github.imusteadicam.bench.FileWarpTimingMain", a.file, str(a.slice_us)],
-                             capture_output=True, text=True, check=True)
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            sys.exit("FileWarpTimingMain failed (exit %d; is %s built?):\n%s" % (res.returncode, a.classpath, res.stderr))
         for line in res.stdout.splitlines():
             print("round %d %s" % (r + 1, line), flush=True)
             parts = line.split()

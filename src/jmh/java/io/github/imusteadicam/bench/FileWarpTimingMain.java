@@ -33,6 +33,10 @@ public final class FileWarpTimingMain {
     private FileWarpTimingMain() {}
 
     public static void main(String[] args) throws IOException {
+        if (args.length == 0) {
+            System.err.println("usage: FileWarpTimingMain FILE [sliceUs (10000)] [rounds (21)] [none|dv (none)]");
+            System.exit(2);
+        }
         Path file = Path.of(args[0]);
         long sliceUs = args.length > 1 ? Long.parseLong(args[1]) : 10_000;
         int rounds = args.length > 2 ? Integer.parseInt(args[2]) : 21;
