@@ -128,6 +128,28 @@ public class WarpBenchmark {
     }
 
     /**
+     * Baseline for the "within 3x of a plain array copy" target: the least memory work of a warp on
+     * this batch, the x and y arrays copied whole (from the pristine copies into the batch).
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public int copyCoordinates() {
+        System.arraycopy(pristineX, 0, batch.xPx, 0, EVENTS);
+        System.arraycopy(pristineY, 0, batch.yPx, 0, EVENTS);
+        return batch.size;
+    }
+
+    /**
+     * Baseline as above that also reads every timestamp, as the per-event warp does: one loop reading
+     * t, x, y and writing x, y.
+     */
+    @Benchmark
+    @OperationsPerInvocation(EVENTS)
+    public long copyCoordinatesReadingTimestamps() {
+        return CopyBaseline.copyReadingTimestamps(batch.timestampUs, pristineX, pristineY, batch.xPx, batch.yPx, EVENTS);
+    }
+
+    /**
      * For scale: a straightforward per-event interpolated homography (the newest IMU interval's
      * coefficients, Math.floor rounding, a division and a branch per event), as a first version would
      * be written. Not the product's code.
