@@ -18,7 +18,11 @@ import io.github.imusteadicam.io.RecordingWriter;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import io.github.imusteadicam.core.calibration.GravityBias;
+import io.github.imusteadicam.core.calibration.MotionCalibration;
 import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.Map;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.Function;
@@ -46,6 +50,8 @@ public final class FileStabilization {
      * @param readerOptions repairs the readers may make (lenient timestamps, salvage of a cut end)
      * @param provenance what made the output, written into its header; null for none
      * @param cropUs {from, to} in us after the first record (either may be null), or null for all
+     * @param biasFromGravity estimate the gyro bias across gravity from the accelerometer first and subtract it
+     *     ({@link io.github.imusteadicam.core.StabilizationMode#biasFromGravity}); for runs that give no bias
      */
     public record Settings(
             String outputFormat,
@@ -57,13 +63,14 @@ public final class FileStabilization {
             ReaderOptions readerOptions,
             MotionCalibrator.Settings autoCalibrate,
             RunProvenance provenance,
-            Long[] cropUs) {
+            Long[] cropUs,
+            boolean biasFromGravity) {
 
         /** Settings that read the input as it is, with no self-calibration, provenance or crop. */
         public Settings(String outputFormat, Function<RecordingInfo, StabilizerConfig> configFor, long[] calibrationSegmentUs,
                 boolean passThroughWithoutImu, boolean holdBack, LongConsumer progressBytes) {
             this(outputFormat, configFor, calibrationSegmentUs, passThroughWithoutImu, holdBack, progressBytes,
-                    ReaderOptions.DEFAULT, null, null, null);
+                    ReaderOptions.DEFAULT, null, null, null, false);
         }
     }
 
@@ -86,6 +93,18 @@ public final class FileStabilization {
         if (s.calibrationSegmentUs() != null) {
             notes.add(calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions()));
         }
+        Map<RunProvenance.Parameter, String> estimated = new EnumMap<>(RunProvenance.Parameter.class);
+        if (s.biasFromGravity() && info0Imu(in)) {
+            GravityBias.Estimate g = RecordingCalibration.gravityBias(in, config, s.readerOptions());
+            if (g.ok()) {
+                double[] b = g.biasDegPerS();
+                config.setBiasDegPerS(b[0], b[1], b[2]);
+                estimated.put(RunProvenance.Parameter.GYRO_BIAS, "across gravity, from the accelerometer");
+                notes.add(g.message());
+            } else {
+                notes.add(g.message() + "; the bias stays as it was");
+            }
+        }
         if (s.autoCalibrate() != null && info0Imu(in)) {
             RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,
                     s.autoCalibrate(), null);
@@ -97,15 +116,34 @@ public final class FileStabilization {
             notes.add("  " + cal.sharpness().describe());
             notes.add("  estimate " + cal.decision());
             config = cal.chosen();
+            if (cal.applied()) {
+                markEstimated(cal.calibration(), estimated);
+            }
         }
         Path temp = OutputFiles.createTemp(out, notes);
         try {
-            StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start);
+            StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start,
+                    estimated);
             OutputFiles.commit(temp, out);
             return summary;
         } catch (IOException | StabilizationRefusedException | RuntimeException | Error e) {
             OutputFiles.discard(temp, e);
             throw e;
+        }
+    }
+
+    /** Records, for the provenance, the parameters an applied self-calibration estimated. */
+    private static void markEstimated(MotionCalibration m, Map<RunProvenance.Parameter, String> estimated) {
+        String how = "--auto-calibrate";
+        if (m.estimate(MotionCalibrator.Parameter.BIAS_X).identifiable() || m.estimate(MotionCalibrator.Parameter.BIAS_Y)
+                .identifiable() || m.estimate(MotionCalibrator.Parameter.BIAS_Z).identifiable()) {
+            estimated.merge(RunProvenance.Parameter.GYRO_BIAS, how, (a, b) -> a + ", then " + b);
+        }
+        if (m.estimate(MotionCalibrator.Parameter.FOCAL_LENGTH).identifiable()) {
+            estimated.put(RunProvenance.Parameter.FOCAL_LENGTH, how);
+        }
+        if (m.estimate(MotionCalibrator.Parameter.PRINCIPAL_X).identifiable() || m.estimate(MotionCalibrator.Parameter.PRINCIPAL_Y).identifiable()) {
+            estimated.put(RunProvenance.Parameter.PRINCIPAL_POINT, how);
         }
     }
 
@@ -156,8 +194,8 @@ public final class FileStabilization {
     }
 
     private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
-            long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
-            throws IOException, StabilizationRefusedException {
+            long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start,
+            Map<RunProvenance.Parameter, String> estimated) throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
         // compacts the chunks (about 2 ns per event) nor sets their flags (a quarter of the warp on a
         // pan that moves a quarter of the events off the array): it only counts them.
@@ -173,7 +211,7 @@ public final class FileStabilization {
         long passThrough = 0;
         long skipped;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
-            Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config);
+            Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config, estimated);
             RecordingWriter w;
             try {
                 w = RecordingFiles.create(temp, r.info(), outFormat, made);
@@ -244,7 +282,7 @@ public final class FileStabilization {
             notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
         }
         return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
-                readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
+                readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes, config.copy(), estimated);
     }
 
     /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */

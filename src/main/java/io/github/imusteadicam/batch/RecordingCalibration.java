@@ -3,10 +3,12 @@ package io.github.imusteadicam.batch;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.calibration.CalibrationCollector;
 import io.github.imusteadicam.core.calibration.CalibrationRecording;
+import io.github.imusteadicam.core.calibration.GravityBias;
 import io.github.imusteadicam.core.calibration.MotionCalibration;
 import io.github.imusteadicam.core.calibration.MotionCalibrator;
 import io.github.imusteadicam.core.calibration.OutputSharpness;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingReader;
@@ -66,6 +68,27 @@ public final class RecordingCalibration {
             }
         }
         return c.snapshot();
+    }
+
+    /** Seconds of a recording's IMU the gyro bias across gravity is estimated from. */
+    public static final double GRAVITY_SECONDS = 60;
+
+    /**
+     * Estimates the gyro bias across gravity ({@link GravityBias}) from the IMU of the first
+     * {@link #GRAVITY_SECONDS} of {@code file}, starting from {@code config}'s bias (camera axes of {@code config}).
+     */
+    public static GravityBias.Estimate gravityBias(Path file, StabilizerConfig config, ReaderOptions options)
+            throws IOException {
+        CameraGeometry cam = config.camera();
+        CalibrationCollector c = new CalibrationCollector(cam.widthPx(), cam.heightPx(), config.axisMapping(), 1,
+                MAX_IMU_SAMPLES, Math.round(GRAVITY_SECONDS * 1e6));
+        try (RecordingReader r = RecordingFiles.open(file, options)) {
+            RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+            while (!c.isFull() && r.read(chunk)) {
+                c.addImu(chunk.imu);
+            }
+        }
+        return GravityBias.estimate(c.snapshot(), config.biasDegPerS());
     }
 
     /**

@@ -70,6 +70,15 @@ public final class RunProvenance {
 
     /** The entries for one output: the shared ones, then the input and the camera model and calibration in force. */
     public Provenance forFile(Path in, RecordingInfo info, StabilizerConfig config) {
+        return forFile(in, info, config, Map.of());
+    }
+
+    /**
+     * As {@link #forFile(Path, RecordingInfo, StabilizerConfig)}, with the parameters estimated from this
+     * recording ({@code estimated}: how each was estimated) marked as estimated.
+     */
+    public Provenance forFile(Path in, RecordingInfo info, StabilizerConfig config, Map<Parameter, String> estimated) {
+        RunProvenance file = withEstimated(estimated);
         CameraGeometry cam = config.camera();
         double[] b = config.biasDegPerS();
         Map<String, String> e = new LinkedHashMap<>();
@@ -77,18 +86,27 @@ public final class RunProvenance {
                 + info.heightPx() + ")");
         e.put("camera", cam.widthPx() + "x" + cam.heightPx());
         e.put("camera.focalLengthPx", String.format(Locale.ROOT, "%.2f %.2f (%s)", cam.fxPx(), cam.fyPx(),
-                said(Parameter.FOCAL_LENGTH)));
+                file.said(Parameter.FOCAL_LENGTH)));
         e.put("camera.principalPointPx", String.format(Locale.ROOT, "%.2f %.2f (%s)", cam.cxPx(), cam.cyPx(),
-                said(Parameter.PRINCIPAL_POINT)));
+                file.said(Parameter.PRINCIPAL_POINT)));
         e.put("imu.gyroBiasDegPerS", String.format(Locale.ROOT, "%.4f %.4f %.4f (%s)", b[0], b[1], b[2],
-                said(Parameter.GYRO_BIAS)));
-        e.put("imu.axes", config.axisMapping().name() + " (" + said(Parameter.AXES) + ")");
+                file.said(Parameter.GYRO_BIAS)));
+        e.put("imu.axes", config.axisMapping().name() + " (" + file.said(Parameter.AXES) + ")");
         e.put("stabilizer", String.format(Locale.ROOT, "model %s, integration %s, timing %s, tau %s/%s ms, reset %s deg, "
                         + "imu delay %d us", config.warpModel(), config.integration(), config.timing(),
                 number(config.tauPanTiltMs()), number(config.tauRollMs()), number(config.resetLimitDeg()), config.imuDelayUs()));
         Provenance p = shared.copy();
         e.forEach(p::put);
         return p;
+    }
+
+    /** A copy whose sources say ESTIMATED, with how, for the parameters in {@code estimated}. */
+    public RunProvenance withEstimated(Map<Parameter, String> estimated) {
+        RunProvenance c = new RunProvenance(shared);
+        c.sources.putAll(sources);
+        c.details.putAll(details);
+        estimated.forEach((p, how) -> c.source(p, ParameterSource.ESTIMATED, how));
+        return c;
     }
 
     private String said(Parameter p) {

@@ -2,7 +2,9 @@ package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.StabilizerStats;
 import java.nio.file.Path;
+import io.github.imusteadicam.core.StabilizerConfig;
 import java.util.List;
+import java.util.Map;
 
 /**
  * What one {@code stabilize} run did.
@@ -20,6 +22,8 @@ import java.util.List;
  * @param writeNs time spent in the writer (including the final close)
  * @param totalNs wall time of the whole run, including the calibration pass
  * @param notes sentences for the user (calibration result, events copied without IMU, dropped IMU samples)
+ * @param config the configuration the file was stabilized with (after any estimate was applied)
+ * @param estimated the parameters estimated from this recording, each with how (the others keep the run's sources)
  */
 public record StabilizationSummary(
         Path input,
@@ -34,7 +38,14 @@ public record StabilizationSummary(
         long warpNs,
         long writeNs,
         long totalNs,
-        List<String> notes) {
+        List<String> notes,
+        StabilizerConfig config,
+        Map<RunProvenance.Parameter, String> estimated) {
+
+    public StabilizationSummary {
+        notes = List.copyOf(notes);
+        estimated = Map.copyOf(estimated);
+    }
 
     /** Input events per second of wall time. */
     public double eventsPerSecond() {

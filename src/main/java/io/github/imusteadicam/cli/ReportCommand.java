@@ -73,6 +73,17 @@ public final class ReportCommand implements Callable<Integer> {
         if (segment != null) {
             out.println(FileStabilization.calibrateFrom(input, config, segment));
         }
+        if (stabilizer.mode().biasFromGravity() && sources.bias() == io.github.imusteadicam.core.camera.ParameterSource.DEFAULT) {
+            // the same first step as stabilize's for this mode, so that the report shows what stabilize writes
+            io.github.imusteadicam.core.calibration.GravityBias.Estimate g = io.github.imusteadicam.batch.RecordingCalibration
+                    .gravityBias(input, config, io.github.imusteadicam.io.ReaderOptions.DEFAULT);
+            out.println("  note    " + g.message() + (g.ok() ? "" : "; the bias stays as it was"));
+            if (g.ok()) {
+                double[] b = g.biasDegPerS();
+                config.setBiasDegPerS(b[0], b[1], b[2]);
+                sources = sources.withEstimated(false, false, true);
+            }
+        }
         try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},
                 progress || System.console() != null);
                 RecordingReader r = bar.tracking(RecordingFiles.open(input), 0)) {

@@ -130,6 +130,9 @@ public final class StabilizeCommand implements Callable<Integer> {
         io.github.imusteadicam.core.calibration.MotionCalibrator.Settings autoCalibration = autoCalibrate
                 ? stabilizer.calibrationSettings(spec.commandLine().getParseResult()) : null;
         io.github.imusteadicam.batch.RunProvenance provenance = stabilizer.provenance(spec);
+        // the mode's bias from gravity, unless the run gives a bias (option, calibration file, still segment)
+        boolean biasFromGravity = stabilizer.mode().biasFromGravity()
+                && stabilizer.provenance((String) null).bias() == io.github.imusteadicam.core.camera.ParameterSource.DEFAULT;
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
         long start = System.nanoTime();
@@ -140,7 +143,7 @@ public final class StabilizeCommand implements Callable<Integer> {
                 final int k = i;
                 FileStabilization.Settings s = new FileStabilization.Settings(format, info -> configFor(inputs.get(k), info), segment,
                         passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), repair.readerOptions(),
-                        autoCalibration, provenance, cropUs());
+                        autoCalibration, provenance, cropUs(), biasFromGravity);
                 futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
             }
             for (int i = 0; i < futures.size(); i++) {
@@ -172,9 +175,9 @@ public final class StabilizeCommand implements Callable<Integer> {
             String calibration = stabilizer.calibrationSummary();
             for (StabilizationSummary s : done) {
                 out.print(SummaryText.of(s, stats));
-                out.print(cameraLines.getOrDefault(s.input(), ""));
+                out.print(cameraLine(s));
                 if (calibration != null) {
-                    out.println("  camera  " + calibration);
+                    out.println("  calfile " + calibration);
                 }
             }
             if (inputs.size() > 1 || !done.isEmpty()) {
@@ -200,17 +203,34 @@ public final class StabilizeCommand implements Callable<Integer> {
     }
 
 
-    /** The camera line of each input, by input path (made when its configuration is). */
-    private final java.util.Map<Path, String> cameraLines = new java.util.concurrent.ConcurrentHashMap<>();
+    /** The header of each input, by input path (kept when its configuration is made, for its camera line). */
+    private final java.util.Map<Path, RecordingInfo> infos = new java.util.concurrent.ConcurrentHashMap<>();
 
     private StabilizerConfig configFor(Path in, RecordingInfo info) {
         double pitch = StabilizerOptions.pitchForSize(info.widthPx(), info.heightPx());
-        StabilizerConfig c = stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
-        cameraLines.put(in, "  camera  " + stabilizer.provenance(info.headerText()).describe(c, pitch) + System.lineSeparator()
+        infos.put(in, info);
+        return stabilizer.toConfig(info.widthPx(), info.heightPx(), pitch, info.gyroAxes());
+    }
+
+    /**
+     * The camera and mode lines of one stabilized file: the parameters it was stabilized with, each with its
+     * source (estimated where this recording's estimate was applied).
+     */
+    private String cameraLine(StabilizationSummary s) {
+        RecordingInfo info = infos.get(s.input());
+        if (info == null) {
+            return "";
+        }
+        StabilizerConfig c = s.config();
+        double pitch = StabilizerOptions.pitchForSize(info.widthPx(), info.heightPx());
+        io.github.imusteadicam.core.camera.CameraProvenance p = stabilizer.provenance(info.headerText())
+                .withEstimated(s.estimated().containsKey(io.github.imusteadicam.batch.RunProvenance.Parameter.FOCAL_LENGTH),
+                        s.estimated().containsKey(io.github.imusteadicam.batch.RunProvenance.Parameter.PRINCIPAL_POINT),
+                        s.estimated().containsKey(io.github.imusteadicam.batch.RunProvenance.Parameter.GYRO_BIAS));
+        return "  camera  " + p.describe(c, pitch) + System.lineSeparator()
                 + String.format(Locale.ROOT, "  mode    %s (tau %s ms, reset at %.0f deg)%n", stabilizer.mode(),
                         Double.isInfinite(c.tauPanTiltMs()) ? "inf" : String.format(Locale.ROOT, "%.0f", c.tauPanTiltMs()),
-                        c.resetLimitDeg()));
-        return c;
+                        c.resetLimitDeg());
     }
 
     /** Sum of the peak usages of the heap pools: an upper bound of the peak heap in use. */

@@ -42,7 +42,9 @@ class StabilizeCalibrationTest {
         CliRun b = CliRun.of("stabilize", in.toString(), "-o", calibrated.toString(), "--calibration", cal.toString());
         assertEquals(0, a.exitCode(), a.toString());
         assertEquals(0, b.exitCode(), b.toString());
-        assertTrue(b.out().contains("camera  " + cal + " (JSON): focal length, principal point, lens distortion, "
+        assertTrue(b.out().contains("camera  focal length 200.0 px (3.70 mm at 18.5 um), fy 201.0 px: calibration file; "
+                + "centre (118.0, 91.0) px: calibration file; gyro bias (0.500, 0.000, 0.000) deg/s: calibration file"), b.out());
+        assertTrue(b.out().contains("calfile " + cal + " (JSON): focal length, principal point, lens distortion, "
                 + "IMU-to-camera rotation, gyro bias, IMU time offset from the calibration file"), b.out());
         assertTrue(b.out().contains("fx=200.00"), b.out());
         assertFalse(a.out().contains("calibration file"), a.out());

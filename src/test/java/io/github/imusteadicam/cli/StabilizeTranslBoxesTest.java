@@ -80,10 +80,11 @@ class StabilizeTranslBoxesTest {
     }
 
     /**
-     * The batch default (LOCK mode, 4.5 mm) reaches the targets of docs/metrics.md in our own S_G, computed
-     * the way ../shared/tools/sharpness.py does (each file's windows from its first event, gain = ratio of
-     * the mean S_G): measured 1.055 / 1.115 / 1.386 at 30 / 100 / 300 ms with 2.44 % of the events lost
-     * (sharpness.py: 1.055 / 1.117 / 1.394).
+     * The batch default (LOCK mode with the gyro bias across gravity, 4.5 mm) reaches the targets of
+     * docs/metrics.md in our own S_G, computed the way ../shared/tools/sharpness.py does (each file's windows
+     * from its first event, gain = ratio of the mean S_G), and loses no more events than jAER's Steadicam
+     * (1.64 %): measured 1.041 / 1.101 / 1.387 at 30 / 100 / 300 ms with 0.74 % lost (sharpness.py: 1.041 /
+     * 1.103 / 1.395).
      */
     @Test
     void batchDefaultReachesTheSharpnessTargets(@TempDir Path dir) throws Exception {
@@ -106,7 +107,20 @@ class StabilizeTranslBoxesTest {
                 gain[0], gain[1], gain[2], 100 * lost);
         assertTrue(gain[1] >= 1.10, "S_G gain at 100 ms " + gain[1]);
         assertTrue(gain[2] >= 1.38, "S_G gain at 300 ms " + gain[2]);
-        assertTrue(lost <= 0.025, "events lost " + lost);
+        assertTrue(lost <= 0.0164, "events lost " + lost);
+        assertTrue(r.out().contains("gyro bias across gravity from the accelerometer"), r.out());
+        assertTrue(r.out().matches("(?s).*gyro bias \\(3\\.5\\d\\d, -0\\.0\\d\\d, 0\\.2\\d\\d\\) deg/s: estimated.*"), r.out());
+    }
+
+    /** A bias the user gives wins over the mode's estimate from gravity, and nothing is estimated. */
+    @Test
+    void aGivenBiasIsNotReplacedByTheGravityEstimate(@TempDir Path dir) throws Exception {
+        CliRun r = CliRun.of("stabilize", CliRun.translBoxes().toString(), "-o", dir.resolve("b.aedat").toString(),
+                "--bias", "0,0,0");
+        assertEquals(0, r.exitCode(), r.toString());
+        assertTrue(!r.out().contains("across gravity"), r.out());
+        assertTrue(r.out().contains("gyro bias (0.000, 0.000, 0.000) deg/s: user setting"), r.out());
+        assertTrue(r.out().contains("2.44 %"), r.out());
     }
 
     @Test

@@ -26,6 +26,12 @@ public record CameraProvenance(ParameterSource focal, ParameterSource centre, Pa
         return new CameraProvenance(ParameterSource.DEFAULT, ParameterSource.DEFAULT, ParameterSource.DEFAULT, List.of());
     }
 
+    /** A copy with the focal length, the centre and the bias marked estimated where the flags say so. */
+    public CameraProvenance withEstimated(boolean focalEstimated, boolean centreEstimated, boolean biasEstimated) {
+        return new CameraProvenance(focalEstimated ? ParameterSource.ESTIMATED : focal,
+                centreEstimated ? ParameterSource.ESTIMATED : centre, biasEstimated ? ParameterSource.ESTIMATED : bias, hints);
+    }
+
     /**
      * One line: focal length in px (and mm for {@code pixelPitchUm} &gt; 0), centre, bias, each with its
      * source; then the hints, if any.
