@@ -69,4 +69,27 @@ class CalibrateCommandTest {
                 "--auto-calibrate", "--bias", "1,0,0");
         assertEquals(ExitCodes.USAGE, both.exitCode(), both.toString());
     }
+
+    /**
+     * An applied estimate is named as such: the simulated shake has the simulator's 2 deg/s bias on x,
+     * which the estimate finds (measured 2.132); FOLLOW, so that no other step estimates the bias first.
+     */
+    @Test
+    void anAppliedAutoCalibrationMarksItsParametersEstimated() throws Exception {
+        Path sim = tmp.resolve("shake.aedat");
+        CliRun s = CliRun.of("simulate", "--preset", "fig5", "--seconds", "1", "-o", sim.toString());
+        assertEquals(ExitCodes.OK, s.exitCode(), s.toString());
+        Path out = tmp.resolve("shake.stabilized.aedat");
+        CliRun r = CliRun.of("stabilize", sim.toString(), "-o", out.toString(), "--mode", "FOLLOW", "--focal-mm", "6",
+                "--auto-calibrate");
+        assertEquals(ExitCodes.OK, r.exitCode(), r.toString());
+        assertTrue(r.out().contains("estimate applied"), r.out());
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("gyro bias \\((-?[\\d.]+), [^)]*\\) deg/s: estimated")
+                .matcher(r.out());
+        assertTrue(m.find(), r.out());
+        assertEquals(2.0, Double.parseDouble(m.group(1)), 0.2, r.out());
+        assertTrue(r.out().contains("focal length 324.3 px (6.00 mm at 18.5 um): user setting"), r.out());
+        String header = new String(Files.readAllBytes(out), java.nio.charset.StandardCharsets.ISO_8859_1);
+        assertTrue(header.contains("(estimated: --auto-calibrate)"), "provenance of the output");
+    }
 }
