@@ -75,7 +75,8 @@ public final class SimulateCommand implements Callable<Integer> {
         if (Files.exists(output) && !force) {
             throw new UsageException("output exists: " + output + " (give --force to replace it)");
         }
-        CameraModel cam = sensor == Sensor.davis240 ? CameraModel.davis240() : CameraModel.davis346();
+        // the presets model the paper's camera, so they state its 6 mm lens
+        CameraModel cam = sensor == Sensor.davis240 ? CameraModel.paperDavis240() : CameraModel.paperDavis346();
         long us = Math.round(seconds * 1e6);
         SyntheticDavis sim = preset == Preset.fig5 ? SimulationPresets.paperFig5Shake(cam, seed, us)
                 : SimulationPresets.paperFig4OfficePan(cam, seed, us);

@@ -1,5 +1,7 @@
 package io.github.imusteadicam.sim;
 
+import io.github.imusteadicam.core.camera.CameraGeometry;
+
 /**
  * Intrinsics of the simulated sensor: a pinhole, optionally behind a radial-tangential lens
  * ({@link #withRadialTangential}; OpenCV's model, written out here so that the simulator shares no lens
@@ -16,8 +18,10 @@ package io.github.imusteadicam.sim;
 public final class CameraModel {
     /** DAVIS240 and DAVIS346 pixel pitch. */
     public static final double DAVIS_PIXEL_PITCH_UM = 18.5;
-    /** The lens of the paper's experiments. */
-    public static final double DEFAULT_FOCAL_LENGTH_MM = 6.0;
+    /** The simulator's default lens: the project's one default ({@link CameraGeometry#DEFAULT_FOCAL_LENGTH_MM}). */
+    public static final double DEFAULT_FOCAL_LENGTH_MM = CameraGeometry.DEFAULT_FOCAL_LENGTH_MM;
+    /** The lens of the paper's experiments, which the paper's scenarios state ({@link SimulationPresets}). */
+    public static final double PAPER_FOCAL_LENGTH_MM = 6.0;
 
     private final int widthPx;
     private final int heightPx;
@@ -78,14 +82,24 @@ public final class CameraModel {
         return new CameraModel(widthPx, heightPx, fPx, fPx, (widthPx - 1) / 2.0, (heightPx - 1) / 2.0);
     }
 
-    /** DAVIS240: 240 x 180 pixels of 18.5 um behind a 6 mm lens (f = 324.32 px). */
+    /** DAVIS240: 240 x 180 pixels of 18.5 um behind the default 4.5 mm lens (f = 243.24 px). */
     public static CameraModel davis240() {
         return fromSensor(240, 180, DAVIS_PIXEL_PITCH_UM, DEFAULT_FOCAL_LENGTH_MM);
     }
 
-    /** DAVIS346: 346 x 260 pixels of 18.5 um behind a 6 mm lens (f = 324.32 px). */
+    /** DAVIS346: 346 x 260 pixels of 18.5 um behind the default 4.5 mm lens (f = 243.24 px). */
     public static CameraModel davis346() {
         return fromSensor(346, 260, DAVIS_PIXEL_PITCH_UM, DEFAULT_FOCAL_LENGTH_MM);
+    }
+
+    /** The paper's camera: a DAVIS240 behind a 6 mm lens (f = 324.32 px). */
+    public static CameraModel paperDavis240() {
+        return fromSensor(240, 180, DAVIS_PIXEL_PITCH_UM, PAPER_FOCAL_LENGTH_MM);
+    }
+
+    /** A DAVIS346 behind the paper's 6 mm lens (f = 324.32 px). */
+    public static CameraModel paperDavis346() {
+        return fromSensor(346, 260, DAVIS_PIXEL_PITCH_UM, PAPER_FOCAL_LENGTH_MM);
     }
 
     public int widthPx() {

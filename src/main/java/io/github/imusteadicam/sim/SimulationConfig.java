@@ -2,7 +2,7 @@ package io.github.imusteadicam.sim;
 
 /**
  * Every parameter of a simulation run except the scene and the motion; immutable, built with
- * {@link #builder()}. The defaults are a DAVIS240 with a 6 mm lens, the DVS model of the simulator
+ * {@link #builder()}. The defaults are a DAVIS240 with the project's default 4.5 mm lens, the DVS model of the simulator
  * (contrast threshold 0.2 with 0.02 mismatch, 100 us refractory period, 0.1 Hz/pixel background noise,
  * one hot pixel firing every 1 ms) and a 1 kHz IMU with a 2 deg/s gyro bias on x.
  *

@@ -2,7 +2,9 @@ package io.github.imusteadicam.sim;
 
 /**
  * Ready-made simulations of the paper's two experiments, on a DAVIS240 (the paper's sensor) or a
- * DAVIS346 (same 18.5 um pixels and 6 mm lens, larger array). The pieces (config builder, scene,
+ * DAVIS346 (same 18.5 um pixels, larger array), both behind the paper's 6 mm lens
+ * ({@link CameraModel#PAPER_FOCAL_LENGTH_MM}), which these scenarios state; the simulator's own
+ * default lens is the project's 4.5 mm. The pieces (config builder, scene,
  * motion) are public too, so a test can change one parameter and keep the rest.
  */
 public final class SimulationPresets {
@@ -35,12 +37,12 @@ public final class SimulationPresets {
 
     /** Fig. 5 on a DAVIS240: the cross while the camera shakes at about 7 Hz, about 200 deg/s. */
     public static SyntheticDavis paperFig5Shake(long seed, long durationUs) {
-        return paperFig5Shake(CameraModel.davis240(), seed, durationUs);
+        return paperFig5Shake(CameraModel.paperDavis240(), seed, durationUs);
     }
 
     /** Fig. 5 on a DAVIS346. */
     public static SyntheticDavis paperFig5ShakeDavis346(long seed, long durationUs) {
-        return paperFig5Shake(CameraModel.davis346(), seed, durationUs);
+        return paperFig5Shake(CameraModel.paperDavis346(), seed, durationUs);
     }
 
     public static SyntheticDavis paperFig5Shake(CameraModel camera, long seed, long durationUs) {
@@ -62,12 +64,12 @@ public final class SimulationPresets {
 
     /** Fig. 4 on a DAVIS240: the cluttered office while the camera pans. */
     public static SyntheticDavis paperFig4OfficePan(long seed, long durationUs) {
-        return paperFig4OfficePan(CameraModel.davis240(), seed, durationUs);
+        return paperFig4OfficePan(CameraModel.paperDavis240(), seed, durationUs);
     }
 
     /** Fig. 4 on a DAVIS346. */
     public static SyntheticDavis paperFig4OfficePanDavis346(long seed, long durationUs) {
-        return paperFig4OfficePan(CameraModel.davis346(), seed, durationUs);
+        return paperFig4OfficePan(CameraModel.paperDavis346(), seed, durationUs);
     }
 
     public static SyntheticDavis paperFig4OfficePan(CameraModel camera, long seed, long durationUs) {

@@ -51,10 +51,11 @@ class ReportWindowTest {
     void aSlowPanGetsALongerWindowThanAFastOne() throws Exception {
         long slow = WindowChoice.autoWindowUs(panBurst(5));
         long fast = WindowChoice.autoWindowUs(panBurst(100));
-        // 100 deg/s is about 570 px/s here: 50 ms already move the image by more than 5 px
+        // the simulator's default 4.5 mm lens (243 px): 100 deg/s is about 420 px/s, so 50 ms already move
+        // the image by more than 5 px
         assertEquals(50_000, fast);
-        // 5 deg/s is about 28 px/s: 5 px take about 180 ms
-        assertEquals(200_000, slow);
+        // 5 deg/s is about 21 px/s: 5 px take about 240 ms (200 ms with the former 6 mm default)
+        assertEquals(300_000, slow);
     }
 
     @Test

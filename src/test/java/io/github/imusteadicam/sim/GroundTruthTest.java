@@ -66,8 +66,8 @@ class GroundTruthTest {
     void truthOfAShakenCameraLooksAtTheSameScenePoint() {
         // Independent of the formula: the texture seen by the pixel now equals the texture at the truth
         // position in the reference view.
-        CameraModel cam = CameraModel.davis240();
         SimulatedRecording rec = SimulationPresets.paperFig5Shake(5, 60_000).collect();
+        CameraModel cam = rec.camera();
         PlanarScene scene = rec.scene();
         double z = scene.planeDistanceM();
         double[] d = new double[3];

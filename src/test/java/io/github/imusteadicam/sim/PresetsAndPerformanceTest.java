@@ -11,7 +11,10 @@ class PresetsAndPerformanceTest {
     @Test
     void davis240FocalLengthIsPitchOverFocal() {
         CameraModel cam = CameraModel.davis240();
-        assertEquals(324.324, cam.fxPx(), 1e-3);
+        // the project's default 4.5 mm lens; the paper's scenarios state its 6 mm
+        assertEquals(243.243, cam.fxPx(), 1e-3);
+        assertEquals(324.324, CameraModel.paperDavis240().fxPx(), 1e-3);
+        assertEquals(324.324, SimulationPresets.paperFig5Shake(1, 100_000).config().camera().fxPx(), 1e-3);
         assertEquals(119.5, cam.cxPx());
         assertEquals(89.5, cam.cyPx());
         CameraModel big = CameraModel.davis346();

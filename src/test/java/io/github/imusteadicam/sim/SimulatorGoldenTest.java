@@ -49,7 +49,7 @@ class SimulatorGoldenTest {
 
     @Test
     void fig5OnDavis346WithSupersamplingAndAnOffset() throws Exception {
-        CameraModel cam = CameraModel.davis346();
+        CameraModel cam = CameraModel.paperDavis346(); // the paper's lens, as when the digests were taken
         SimulationConfig cfg = SimulationPresets.config(cam, 7, 100_000).supersample(2).t0Us(123_456).build();
         assertEquals("36481/100/2f68d8306acf7ccf", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5())));
     }
@@ -61,7 +61,7 @@ class SimulatorGoldenTest {
 
     @Test
     void crossSweptAcrossTheArrayWithoutRefractoryNoiseOrHotPixel() throws Exception {
-        CameraModel cam = CameraModel.davis240();
+        CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
         SimulationConfig cfg = SimulationPresets.config(cam, 11, 250_000).refractoryUs(0).noiseRateHzPerPixel(0)
                 .hotPixelPeriodUs(0).contrastThresholdOn(0.15).contrastThresholdOff(0.25).build();
         assertEquals("50060/250/e2a7ee38c9b8fb45", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam),
@@ -70,7 +70,7 @@ class SimulatorGoldenTest {
 
     @Test
     void staticCameraGivesOnlyNoiseAndTheHotPixel() throws Exception {
-        CameraModel cam = CameraModel.davis240();
+        CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
         SimulationConfig cfg = SimulationPresets.config(cam, 5, 200_000).noiseRateHzPerPixel(2).build();
         assertEquals("17380/200/323c64742ca1f70c", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), StaticMotion.INSTANCE)));
     }
