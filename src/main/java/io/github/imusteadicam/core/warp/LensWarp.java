@@ -136,8 +136,8 @@ public final class LensWarp {
     /**
      * Warps the run [from, to) with the constant homography {@code c} of a piece, rounded to the
      * nearest pixel, into outX/outY; events off the array get coordinates off it. Block by block in
-     * three loops, so that the float arithmetic (the second) runs over plain arrays and vectorizes: the
-     * table look-up, the homography with the lens, the casts. {@code e} holds 9 floats, the scratch
+     * four loops, so that the float arithmetic runs over plain arrays and vectorizes: the table look-up,
+     * the homography, the lens, the casts. {@code e} holds 9 floats, the scratch
      * arrays {@link EventWarper#PROJECTIVE_SCRATCH} each; all belong to the caller.
      */
     public void warp(int[] xPx, int[] yPx, int from, int to, float[] c, int[] outXPx, int[] outYPx,
@@ -161,12 +161,18 @@ public final class LensWarp {
                 scratchU[k] = inside ? t[idx] : Float.NaN;
                 scratchV[k] = t[idx + 1];
             }
+            // the homography and the lens in two loops: one loop body with both is too large for C2 to
+            // unroll, and so it is not vectorized; floats stored in between round exactly as locals do
             for (int k = 0; k < n; k++) {
                 float u = scratchU[k];
                 float v = scratchV[k];
                 float r = 1f / (e6 * u + e7 * v + e8);
-                float xn = (e0 * u + e1 * v + e2) * r;
-                float yn = (e3 * u + e4 * v + e5) * r;
+                scratchU[k] = (e0 * u + e1 * v + e2) * r;
+                scratchV[k] = (e3 * u + e4 * v + e5) * r;
+            }
+            for (int k = 0; k < n; k++) {
+                float xn = scratchU[k];
+                float yn = scratchV[k];
                 float xx = xn * xn;
                 float yy = yn * yn;
                 float xy = xn * yn;
