@@ -91,6 +91,15 @@ public final class CameraProvenance {
         return hints;
     }
 
+    /** A copy in which each parameter of {@code estimated} came from this recording, with how it was estimated. */
+    public CameraProvenance withEstimated(Map<Parameter, String> estimated) {
+        CameraProvenance c = this;
+        for (Map.Entry<Parameter, String> e : estimated.entrySet()) {
+            c = c.with(e.getKey(), ParameterSource.ESTIMATED, e.getValue());
+        }
+        return c;
+    }
+
     /**
      * One line: focal length in px (and mm for {@code pixelPitchUm} &gt; 0), centre, bias, each with its
      * source; then the hints, if any.
