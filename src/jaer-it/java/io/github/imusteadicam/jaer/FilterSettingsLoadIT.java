@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ch.unizh.ini.jaer.chip.retina.DVXplorer;
 import eu.seebetter.ini.chips.davis.DAVIS240C;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
@@ -34,7 +34,7 @@ class FilterSettingsLoadIT {
         assertEquals(1000f, f.getTauPanTiltMs());
         assertEquals(30f, f.getResetLimitDeg());
         assertEquals(WarpModel.ROTATION, f.getWarpModel());
-        assertEquals(OffArrayPolicy.FLAG, f.getOffArrayPolicy());
+        assertEquals(OutputMode.FLAG, f.getOffArrayPolicy());
         assertEquals(LateEventPolicy.AUTO, f.getLateEvents());
         assertEquals(1000, f.getCalibrationSamples());
     }

@@ -51,11 +51,8 @@ class ImuSteadicamRealChainIT {
     @Test
     void realChainGivesTheCoresEventsOnBothPathsAndOrders() {
         assertEquals(1 / 32.8f, IMUSample.getGyroSensitivityScaleFactorDegPerSecPerLsb(), 1e-6f, "DAVIS240C gyro scale");
-        SteadicamSettings s = new SteadicamSettings();
-        s.tauPanTiltMs = 0;
-        s.tauRollMs = 0;
-        s.resetLimitDeg = 1000;
-        s.lensFocalLengthMm = 6;
+        SteadicamSettings s = new SteadicamSettings().withTauPanTiltMs(0).withTauRollMs(0).withResetLimitDeg(1000)
+                .withLensFocalLengthMm(6);
         StabilizerConfig config = s.toConfig(s.camera(240, 180, chip.getPixelWidthUm(), chip.getPixelHeightUm()), new double[3]);
         List<Out> core = FilterRuns.runCore(config, chip, packets, null);
 

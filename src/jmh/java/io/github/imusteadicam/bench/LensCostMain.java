@@ -6,7 +6,7 @@ import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
@@ -57,7 +57,7 @@ public final class LensCostMain {
         System.arraycopy(pristine.timestampUs, 0, batch.timestampUs, 0, EVENTS);
         batch.size = EVENTS;
         long t0 = mx.getCurrentThreadCpuTime();
-        st.warpCoordinatesInPlace(batch);
+        st.warpInPlace(batch, OutputMode.COUNT_ONLY);
         return (mx.getCurrentThreadCpuTime() - t0) / (double) EVENTS;
     }
 
@@ -69,9 +69,9 @@ public final class LensCostMain {
 
     /** WarpBenchmark's uniform workload: 1 kHz shake of +-4.5 deg pan, +-3.8 tilt, +-0.5 roll. */
     private static Stabilizer stabilizer(WarpModel m, LensDistortion lens) {
-        Stabilizer st = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0)).setWarpModel(m)
-                .setIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
-                .setOffArrayPolicy(OffArrayPolicy.FLAG).setMaxTimingErrorPx(0.1).setLensDistortion(lens));
+        Stabilizer st = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0)).withWarpModel(m)
+                .withIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
+                .withMaxTimingErrorPx(0.1).withLensDistortion(lens));
         for (long t = 0; t <= 1_000_000; t += 1000) {
             double c = Math.cos(2 * Math.PI * 7 * t * 1e-6);
             st.addImuSample(t, 150 * Math.sin(2 * Math.PI * 6.3 * t * 1e-6), 200 * c, 20 * c);

@@ -7,7 +7,7 @@ import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import io.github.imusteadicam.eval.SimulatedEvaluation;
 import io.github.imusteadicam.sim.SimulatedRecording;
@@ -71,17 +71,16 @@ public class WarpBenchmark {
     public void setUp() {
         WarpModel m = WarpModel.valueOf(model);
         StabilizerConfig cfg = new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0))
-                .setWarpModel(m)
-                .setIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
-                .setTiming(EventTiming.valueOf(timing))
-                .setOffArrayPolicy(OffArrayPolicy.FLAG)
-                .setMaxTimingErrorPx(maxTimingErrorPx)
-                .setLensDistortion(lens.equals("dv") ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0)
+                .withWarpModel(m)
+                .withIntegration(m == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
+                .withTiming(EventTiming.valueOf(timing))
+                .withMaxTimingErrorPx(maxTimingErrorPx)
+                .withLensDistortion(lens.equals("dv") ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0)
                         : LensDistortion.NONE);
         stabilizer = new Stabilizer(cfg);
         if (events.equals("fig5")) {
             SimulatedRecording rec = SimulationPresets.paperFig5Shake(42, 3_600_000).collect();
-            stabilizer.configure(cfg.setCamera(SimulatedEvaluation.geometryOf(rec.camera())).setBiasDegPerS(2, 0, 0));
+            stabilizer.configure(cfg.withCamera(SimulatedEvaluation.geometryOf(rec.camera())).withBiasDegPerS(2, 0, 0));
             stabilizer.addImu(rec.imu);
             batch = new EventBatch(EVENTS);
             for (int i = 0; i < EVENTS; i++) {
@@ -113,18 +112,18 @@ public class WarpBenchmark {
     @Benchmark
     @OperationsPerInvocation(EVENTS)
     public int warpInPlace() {
-        return stabilizer.warpInPlace(batch);
+        return stabilizer.warpInPlace(batch, OutputMode.FLAG);
     }
 
     /**
-     * The batch tool's call: the same warp, off-array events counted but not flagged (the file
-     * writers test the coordinates themselves). The difference to {@link #warpInPlace} is the cost of
+     * The batch tool's call ({@link OutputMode#COUNT_ONLY}): the same warp, off-array events counted but
+     * not flagged (the file writers test the coordinates themselves). The difference to {@link #warpInPlace} is the cost of
      * the flag bytes.
      */
     @Benchmark
     @OperationsPerInvocation(EVENTS)
     public int warpCoordinatesInPlace() {
-        return stabilizer.warpCoordinatesInPlace(batch);
+        return stabilizer.warpInPlace(batch, OutputMode.COUNT_ONLY);
     }
 
     /**

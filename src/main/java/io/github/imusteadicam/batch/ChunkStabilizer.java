@@ -3,6 +3,7 @@ package io.github.imusteadicam.batch;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.imu.ImuBatch;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.io.RecordingChunk;
 import java.util.ArrayList;
 import java.util.List;
@@ -39,7 +40,7 @@ public final class ChunkStabilizer {
     private final int maxHeldEvents;
     private ImuListener listener;
     private BeforeWarp beforeWarp;
-    private boolean flagOffArray = true;
+    private final OutputMode outputMode;
     private RecordingChunk held = new RecordingChunk(1024, 64);
     /** Where {@link #held} goes when it is released or flushed, so that the next held records find an empty chunk. */
     private RecordingChunk spare = new RecordingChunk(1024, 64);
@@ -49,27 +50,20 @@ public final class ChunkStabilizer {
     private RecordingChunk current;
     private final List<RecordingChunk.PassThrough> keep = new ArrayList<>();
 
-    public ChunkStabilizer(Stabilizer stabilizer, boolean holdBack) {
-        this(stabilizer, holdBack, DEFAULT_MAX_HELD_EVENTS);
+    /** Warps with {@code stabilizer}; {@code outputMode} says what happens to events warped off the array. */
+    public ChunkStabilizer(Stabilizer stabilizer, OutputMode outputMode, boolean holdBack) {
+        this(stabilizer, outputMode, holdBack, DEFAULT_MAX_HELD_EVENTS);
     }
 
-    public ChunkStabilizer(Stabilizer stabilizer, boolean holdBack, int maxHeldEvents) {
+    public ChunkStabilizer(Stabilizer stabilizer, OutputMode outputMode, boolean holdBack, int maxHeldEvents) {
         this.stabilizer = stabilizer;
+        this.outputMode = java.util.Objects.requireNonNull(outputMode, "outputMode");
         this.holdBack = holdBack;
         this.maxHeldEvents = maxHeldEvents;
     }
 
     public void setImuListener(ImuListener l) {
         this.listener = l;
-    }
-
-    /**
-     * Whether warped events off the array get their flag set (the default, with the stabilizer's
-     * policy); off: they keep their off-array coordinates with flags untouched, for writers that test
-     * the coordinates themselves. Counted either way.
-     */
-    public void setFlagOffArray(boolean flag) {
-        this.flagOffArray = flag;
     }
 
     public void setBeforeWarp(BeforeWarp b) {
@@ -152,11 +146,7 @@ public final class ChunkStabilizer {
         if (beforeWarp != null) {
             beforeWarp.beforeWarp(events, stabilizer);
         }
-        if (flagOffArray) {
-            stabilizer.warpInPlace(events);
-        } else {
-            stabilizer.warpCoordinatesInPlace(events);
-        }
+        stabilizer.warpInPlace(events, outputMode);
     }
 
     private void feed(ImuBatch imu) {

@@ -6,7 +6,7 @@ import io.github.imusteadicam.core.calibration.MotionCalibrator;
 import io.github.imusteadicam.core.calibration.ParameterEstimate;
 import io.github.imusteadicam.core.StabilizerStats;
 import io.github.imusteadicam.core.imu.ImuSampleCheck;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.Provenance;
@@ -84,7 +84,9 @@ public final class FileStabilization {
             config = s.configFor().apply(info);
         }
         if (s.calibrationSegmentUs() != null) {
-            notes.add(calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions()));
+            SegmentBias bias = calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions());
+            config = bias.config();
+            notes.add(bias.note());
         }
         if (s.autoCalibrate() != null && info0Imu(in)) {
             RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,
@@ -109,19 +111,22 @@ public final class FileStabilization {
         }
     }
 
+    /** The configuration with the bias of --calibrate-from, and the calibrator's sentence. */
+    public record SegmentBias(StabilizerConfig config, String note) {}
+
     /**
      * The first pass of --calibrate-from: measures the bias over {@code segmentUs} (relative to the first
-     * record) and sets it in {@code config}; returns the calibrator's sentence.
+     * record); returns {@code config} with it, and the calibrator's sentence.
      *
      * @throws StabilizationRefusedException with the calibrator's message when the camera moved
      */
-    public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs)
+    public static SegmentBias calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs)
             throws IOException, StabilizationRefusedException {
         return calibrateFrom(in, config, segmentUs, ReaderOptions.DEFAULT);
     }
 
     /** As {@link #calibrateFrom(Path, StabilizerConfig, long[])}, reading with {@code options}. */
-    public static String calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs, ReaderOptions options)
+    public static SegmentBias calibrateFrom(Path in, StabilizerConfig config, long[] segmentUs, ReaderOptions options)
             throws IOException, StabilizationRefusedException {
         GyroCalibration cal;
         try (RecordingReader r = RecordingFiles.open(in, options)) {
@@ -132,8 +137,7 @@ public final class FileStabilization {
             throw new StabilizationRefusedException(in + ": " + seg + ": " + cal.message());
         }
         double[] b = cal.biasDegPerS();
-        config.setBiasDegPerS(b[0], b[1], b[2]);
-        return seg + ": " + cal.message();
+        return new SegmentBias(config.withBiasDegPerS(b[0], b[1], b[2]), seg + ": " + cal.message());
     }
 
     /** True when the recording has an IMU stream to calibrate with. */
@@ -159,12 +163,10 @@ public final class FileStabilization {
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
             throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
-        // compacts the chunks (about 2 ns per event) nor sets their flags (a quarter of the warp on a
-        // pan that moves a quarter of the events off the array): it only counts them.
-        Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG));
-        ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
+        // compacts the chunks nor sets their flags: it only counts them.
+        Stabilizer st = new Stabilizer(config);
+        ChunkStabilizer feeder = new ChunkStabilizer(st, OutputMode.COUNT_ONLY, s.holdBack());
         TimeCrop crop = s.cropUs() == null ? null : new TimeCrop(s.cropUs()[0], s.cropUs()[1]);
-        feeder.setFlagOffArray(false);
         RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
         long readNs = 0;
         long warpNs = 0;

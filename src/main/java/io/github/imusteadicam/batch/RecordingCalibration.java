@@ -86,7 +86,7 @@ public final class RecordingCalibration {
         StabilizerConfig estimated = m.applyTo(start);
         OutputSharpness s = OutputSharpness.measure(rec, start, estimated, OutputSharpness.DEFAULT_WINDOWS_US);
         boolean applied = m.ok() && s.estimateNotWorse();
-        return new Result(m, s, applied, applied ? estimated : start.copy(), rec.eventCount, rec.eventSpanS(), t1 - t0,
+        return new Result(m, s, applied, applied ? estimated : start, rec.eventCount, rec.eventSpanS(), t1 - t0,
                 t2 - t1, c2 - c1);
     }
 }

@@ -54,20 +54,21 @@ public final class DemoCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "Simulating the paper's Fig. 5: black cross at 50 cm, DAVIS240 with a 6 mm lens, camera shaken "
                 + "at 7 Hz (200 deg/s peak), gyro bias 2 deg/s, %.1f s, seed %d ...%n", seconds, seed);
         SimulatedRecording rec = SimulationPresets.paperFig5Shake(seed, Math.round(seconds * 1e6)).collect();
-        GyroCalibration cal = SimulatedEvaluation.calibrateWhileStill(rec, 1000);
+        StabilizerConfig uncalibrated = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera()))
+                .withHighPassOff().withResetLimitDeg(Double.POSITIVE_INFINITY);
+        GyroCalibration cal = SimulatedEvaluation.calibrateWhileStill(rec, uncalibrated.axisMapping(), 1000);
         out.println("calibration while still: " + cal.message());
         double[] b = cal.accepted() ? cal.biasDegPerS() : new double[3];
-        StabilizerConfig exact = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera()))
-                .setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY).setBiasDegPerS(b[0], b[1], b[2]);
+        StabilizerConfig exact = uncalibrated.withBiasDegPerS(b[0], b[1], b[2]);
         List<SimulatedEvaluation.Result> rows = new ArrayList<>();
         rows.add(run("IMU Steadicam (ROTATION, per-event timing, rounding), high-pass off", rec, exact));
         rows.add(run(String.format(Locale.ROOT, "IMU Steadicam, high-pass on (tau %.0f ms)", tauMs), rec,
-                exact.copy().setTauPanTiltMs(tauMs).setTauRollMs(tauMs)));
+                exact.withTauPanTiltMs(tauMs).withTauRollMs(tauMs)));
         rows.add(run("paper's model (PAPER, per-axis sums), per-event timing", rec,
-                exact.copy().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS)));
+                exact.withWarpModel(WarpModel.PAPER).withIntegration(IntegrationMethod.PER_AXIS)));
         rows.add(run("jAER Steadicam's scheme (PAPER, newest sample per 10 ms slice, truncation)", rec,
-                exact.copy().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS)
-                        .setTiming(EventTiming.LATEST_SAMPLE).setRounding(Rounding.TRUNCATE)));
+                exact.withWarpModel(WarpModel.PAPER).withIntegration(IntegrationMethod.PER_AXIS)
+                        .withTiming(EventTiming.LATEST_SAMPLE).withRounding(Rounding.TRUNCATE)));
         out.printf(Locale.ROOT, "%n%d events, %d IMU samples. Residual = |output pixel - ground truth|, px; "
                 + "S_G gain = Gaussian-splat sharpness after / before, 10 ms windows (docs/metrics.md).%n%n",
                 rec.size(), rec.imu.size);

@@ -71,7 +71,9 @@ public final class ReportCommand implements Callable<Integer> {
         }
         PrintWriter out = spec.commandLine().getOut();
         if (segment != null) {
-            out.println(FileStabilization.calibrateFrom(input, config, segment));
+            FileStabilization.SegmentBias bias = FileStabilization.calibrateFrom(input, config, segment);
+            config = bias.config();
+            out.println(bias.note());
         }
         try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},
                 progress || System.console() != null);
@@ -81,7 +83,7 @@ public final class ReportCommand implements Callable<Integer> {
         if (rec.stats.imuUsed == 0) {
             throw new StabilizationRefusedException(input + ": the recording holds no IMU samples, so there is nothing to report");
         }
-        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name(), sources.toMap(config)), dir,
+        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(ReportRecording.OUTPUT_MODE.name(), sources.toMap(config)), dir,
                 input.getFileName().toString());
         out.print(describe(res, rec, dir));
         out.println("  camera  " + sources.describe(config, pitch));

@@ -11,7 +11,6 @@ import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.WarpModel;
 import io.github.imusteadicam.io.calibration.CalibrationFileException;
 import io.github.imusteadicam.io.calibration.DvCalibrationFile;
@@ -78,10 +77,6 @@ public final class StabilizerOptions {
     @Option(names = "--calibrate-from", description = "take the gyro bias from a still segment START:END in seconds from the "
             + "recording start, e.g. 0:0.5 (refused when the camera moved)")
     String calibrateFrom;
-
-    @Option(names = "--off-array", description = "events warped off the array: ${COMPLETION-CANDIDATES} (default: ${DEFAULT-VALUE})",
-            defaultValue = "DROP")
-    OffArrayPolicy offArray;
 
     @Option(names = "--axes", description = "gyro axis preset (default: from the file format): IDENTITY, DAVIS_RAW, JAER_IMUSAMPLE, DV_AEDAT4")
     String axes;
@@ -173,25 +168,24 @@ public final class StabilizerOptions {
         StabilizerConfig c = mode().applyTo(new StabilizerConfig(cam));
         if (tauMs != null) {
             double tau = parseMs(tauMs, "--tau-ms");
-            c.setTauPanTiltMs(tau).setTauRollMs(tau);
+            c = c.withTauPanTiltMs(tau).withTauRollMs(tau);
         }
         if (tauRollMs != null) {
-            c.setTauRollMs(parseMs(tauRollMs, "--tau-roll-ms"));
+            c = c.withTauRollMs(parseMs(tauRollMs, "--tau-roll-ms"));
         }
         if (limitDeg != null) {
-            c.setResetLimitDeg(limitDeg);
+            c = c.withResetLimitDeg(limitDeg);
         }
-        c.setWarpModel(model)
-                .setIntegration(integration)
-                .setTiming(timing)
-                .setImuDelayUs(Math.round(imuDelayMs * 1000))
-                .setOffArrayPolicy(offArray)
-                .setAxisMapping(axes != null ? AxisMapping.preset(axes) : sourceAxes);
+        c = c.withWarpModel(model)
+                .withIntegration(integration)
+                .withTiming(timing)
+                .withImuDelayUs(Math.round(imuDelayMs * 1000))
+                .withAxisMapping(axes != null ? AxisMapping.preset(axes) : sourceAxes);
         if (biasDegPerS != null) {
             if (biasDegPerS.length != 3) {
                 throw new IllegalArgumentException("--bias needs three values x,y,z, got " + biasDegPerS.length);
             }
-            c.setBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
+            c = c.withBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
         }
         if (calibration != null) {
             try {
@@ -199,7 +193,7 @@ public final class StabilizerOptions {
             } catch (CalibrationFileException e) {
                 throw new IllegalArgumentException(e.getMessage(), e);
             }
-            calibration.calibration().applyTo(c, sourceAxes);
+            c = calibration.calibration().applyTo(c, sourceAxes);
         }
         return c;
     }

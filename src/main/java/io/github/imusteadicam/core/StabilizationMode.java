@@ -46,6 +46,6 @@ public enum StabilizationMode {
 
     /** Sets this mode's time constants and reset limit in {@code c}; returns {@code c}. */
     public StabilizerConfig applyTo(StabilizerConfig c) {
-        return c.setTauPanTiltMs(tauMs).setTauRollMs(tauMs).setResetLimitDeg(resetLimitDeg);
+        return c.withTauPanTiltMs(tauMs).withTauRollMs(tauMs).withResetLimitDeg(resetLimitDeg);
     }
 }

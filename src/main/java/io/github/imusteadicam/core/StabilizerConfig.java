@@ -5,265 +5,200 @@ import io.github.imusteadicam.core.camera.LensDistortion;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
 import io.github.imusteadicam.core.warp.Rounding;
 import io.github.imusteadicam.core.warp.WarpModel;
+import java.util.Objects;
 
 /**
- * Every setting of the stabilizer, validated as it is set. A {@link Stabilizer} takes a copy, so a
- * config can be edited and handed over again with {@link Stabilizer#configure}.
- * Defaults are the exact pipeline: ROTATION warp, QUATERNION integration, per-event interpolation,
- * rounding to the nearest pixel; time constants and reset limit of {@link StabilizationMode#BATCH_DEFAULT}.
+ * Every setting of the stabilizer: an immutable value, validated when made; each {@code withX} returns
+ * a new one. Defaults ({@link #StabilizerConfig(CameraGeometry)}) are the exact pipeline: ROTATION warp,
+ * QUATERNION integration, per-event interpolation, rounding to the nearest pixel; time constants and
+ * reset limit of {@link StabilizationMode#BATCH_DEFAULT}.
+ *
+ * @param lensDistortion the camera's lens distortion ({@link LensDistortion#NONE}: the pinhole camera); with
+ *     one, events are undistorted, warped and distorted again, so the output stays in sensor pixels
+ * @param tauPanTiltMs high-pass time constant for pan and tilt, ms; {@code Double.POSITIVE_INFINITY} turns it off
+ * @param tauRollMs high-pass time constant for roll, ms; {@code Double.POSITIVE_INFINITY} turns it off
+ * @param resetLimitDeg saccade reset limit, degrees; {@code Double.POSITIVE_INFINITY} never resets
+ * @param imuDelayUs how late IMU timestamps are relative to the motion they measure, us (the MPU-6150
+ *     gyro's filter delays it by about 1.9 ms); positive shifts the IMU earlier against the events
+ * @param biasXDegPerS gyro zero-rate offset on the CAMERA's x axis, deg/s, subtracted from every sample
+ *     (the starting bias: a calibration in the stabilizer may replace it, see {@link Stabilizer#config()})
+ * @param maxExtrapolationUs how far past the newest IMU sample events are extrapolated before the transform is held, us
+ * @param maxImuGapUs IMU intervals longer than this are not integrated (the motion in them is unknown), us
+ * @param trackCapacity IMU samples of history kept for interpolating late events (8192 = 8 s at 1 kHz)
+ * @param maxTimingErrorPx the largest position error at the array's corners allowed for holding the
+ *     interpolated transform constant over a short piece of an IMU interval (px, within [0.0001, 1]);
+ *     sub-pixel output is always interpolated per event
  */
-public final class StabilizerConfig {
-    private CameraGeometry camera;
-    private LensDistortion lensDistortion = LensDistortion.NONE;
-    private WarpModel warpModel = WarpModel.ROTATION;
-    private IntegrationMethod integration = IntegrationMethod.QUATERNION;
-    private EventTiming timing = EventTiming.INTERPOLATED;
-    private Rounding rounding = Rounding.NEAREST;
-    private OffArrayPolicy offArrayPolicy = OffArrayPolicy.DROP;
-    private double tauPanTiltMs = StabilizationMode.BATCH_DEFAULT.tauMs();
-    private double tauRollMs = StabilizationMode.BATCH_DEFAULT.tauMs();
-    private double resetLimitDeg = StabilizationMode.BATCH_DEFAULT.resetLimitDeg();
-    private long imuDelayUs;
-    private AxisMapping axisMapping = AxisMapping.IDENTITY;
-    private final double[] biasDegPerS = new double[3];
-    private long maxExtrapolationUs = 5000;
-    private long maxImuGapUs = 500_000;
-    private int trackCapacity = 8192;
-    private double maxTimingErrorPx = 0.1;
+public record StabilizerConfig(
+        CameraGeometry camera,
+        LensDistortion lensDistortion,
+        WarpModel warpModel,
+        IntegrationMethod integration,
+        EventTiming timing,
+        Rounding rounding,
+        double tauPanTiltMs,
+        double tauRollMs,
+        double resetLimitDeg,
+        long imuDelayUs,
+        AxisMapping axisMapping,
+        double biasXDegPerS,
+        double biasYDegPerS,
+        double biasZDegPerS,
+        long maxExtrapolationUs,
+        long maxImuGapUs,
+        int trackCapacity,
+        double maxTimingErrorPx) {
 
+    public StabilizerConfig {
+        Objects.requireNonNull(camera, "camera");
+        Objects.requireNonNull(lensDistortion, "lensDistortion");
+        Objects.requireNonNull(warpModel, "warpModel");
+        Objects.requireNonNull(integration, "integration");
+        Objects.requireNonNull(timing, "timing");
+        Objects.requireNonNull(rounding, "rounding");
+        Objects.requireNonNull(axisMapping, "axisMapping");
+        requirePositive(tauPanTiltMs, "tauPanTiltMs");
+        requirePositive(tauRollMs, "tauRollMs");
+        requirePositive(resetLimitDeg, "resetLimitDeg");
+        if (Math.abs(imuDelayUs) > 1_000_000) {
+            throw new IllegalArgumentException("IMU delay must be within +-1 s, got " + imuDelayUs + " us");
+        }
+        if (!Double.isFinite(biasXDegPerS) || !Double.isFinite(biasYDegPerS) || !Double.isFinite(biasZDegPerS)) {
+            throw new IllegalArgumentException("gyro bias must be finite");
+        }
+        if (maxExtrapolationUs < 0) {
+            throw new IllegalArgumentException("max extrapolation must be >= 0 us, got " + maxExtrapolationUs);
+        }
+        if (maxImuGapUs <= 0) {
+            throw new IllegalArgumentException("max IMU gap must be > 0 us, got " + maxImuGapUs);
+        }
+        if (trackCapacity < 2) {
+            throw new IllegalArgumentException("track capacity must be >= 2, got " + trackCapacity);
+        }
+        if (!(maxTimingErrorPx >= 1e-4 && maxTimingErrorPx <= 1)) {
+            throw new IllegalArgumentException("max timing error must be within [0.0001, 1] px, got " + maxTimingErrorPx);
+        }
+    }
+
+    /** The defaults for {@code camera}. */
     public StabilizerConfig(CameraGeometry camera) {
-        setCamera(camera);
+        this(camera, LensDistortion.NONE, WarpModel.ROTATION, IntegrationMethod.QUATERNION, EventTiming.INTERPOLATED,
+                Rounding.NEAREST, StabilizationMode.BATCH_DEFAULT.tauMs(), StabilizationMode.BATCH_DEFAULT.tauMs(),
+                StabilizationMode.BATCH_DEFAULT.resetLimitDeg(), 0, AxisMapping.IDENTITY, 0, 0, 0, 5000, 500_000, 8192, 0.1);
     }
 
-    public StabilizerConfig copy() {
-        StabilizerConfig c = new StabilizerConfig(camera);
-        c.lensDistortion = lensDistortion;
-        c.warpModel = warpModel;
-        c.integration = integration;
-        c.timing = timing;
-        c.rounding = rounding;
-        c.offArrayPolicy = offArrayPolicy;
-        c.tauPanTiltMs = tauPanTiltMs;
-        c.tauRollMs = tauRollMs;
-        c.resetLimitDeg = resetLimitDeg;
-        c.imuDelayUs = imuDelayUs;
-        c.axisMapping = axisMapping;
-        System.arraycopy(biasDegPerS, 0, c.biasDegPerS, 0, 3);
-        c.maxExtrapolationUs = maxExtrapolationUs;
-        c.maxImuGapUs = maxImuGapUs;
-        c.trackCapacity = trackCapacity;
-        c.maxTimingErrorPx = maxTimingErrorPx;
-        return c;
+    /** Gyro zero-rate offset per CAMERA axis (x, y, z), deg/s: a new array. */
+    public double[] biasDegPerS() {
+        return new double[] {biasXDegPerS, biasYDegPerS, biasZDegPerS};
     }
 
-    public CameraGeometry camera() {
-        return camera;
+    public StabilizerConfig withCamera(CameraGeometry v) {
+        return new StabilizerConfig(v, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public StabilizerConfig setCamera(CameraGeometry camera) {
-        this.camera = java.util.Objects.requireNonNull(camera, "camera");
-        return this;
+    public StabilizerConfig withLensDistortion(LensDistortion v) {
+        return new StabilizerConfig(camera, v, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public LensDistortion lensDistortion() {
-        return lensDistortion;
+    public StabilizerConfig withWarpModel(WarpModel v) {
+        return new StabilizerConfig(camera, lensDistortion, v, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    /**
-     * The camera's lens distortion (default {@link LensDistortion#NONE}, the pinhole camera). With one,
-     * events are undistorted, warped and distorted again, so the output stays in sensor pixels.
-     */
-    public StabilizerConfig setLensDistortion(LensDistortion d) {
-        this.lensDistortion = java.util.Objects.requireNonNull(d, "lensDistortion");
-        return this;
+    public StabilizerConfig withIntegration(IntegrationMethod v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, v, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public WarpModel warpModel() {
-        return warpModel;
+    public StabilizerConfig withTiming(EventTiming v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, v, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public StabilizerConfig setWarpModel(WarpModel m) {
-        this.warpModel = java.util.Objects.requireNonNull(m, "warpModel");
-        return this;
+    public StabilizerConfig withRounding(Rounding v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, v, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public IntegrationMethod integration() {
-        return integration;
+    public StabilizerConfig withTauPanTiltMs(double v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, v, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public StabilizerConfig setIntegration(IntegrationMethod m) {
-        this.integration = java.util.Objects.requireNonNull(m, "integration");
-        return this;
-    }
-
-    public EventTiming timing() {
-        return timing;
-    }
-
-    public StabilizerConfig setTiming(EventTiming t) {
-        this.timing = java.util.Objects.requireNonNull(t, "timing");
-        return this;
-    }
-
-    public Rounding rounding() {
-        return rounding;
-    }
-
-    public StabilizerConfig setRounding(Rounding r) {
-        this.rounding = java.util.Objects.requireNonNull(r, "rounding");
-        return this;
-    }
-
-    public OffArrayPolicy offArrayPolicy() {
-        return offArrayPolicy;
-    }
-
-    public StabilizerConfig setOffArrayPolicy(OffArrayPolicy p) {
-        this.offArrayPolicy = java.util.Objects.requireNonNull(p, "offArrayPolicy");
-        return this;
-    }
-
-    public double tauPanTiltMs() {
-        return tauPanTiltMs;
-    }
-
-    /** High-pass time constant for pan and tilt, ms; {@code Double.POSITIVE_INFINITY} turns it off. */
-    public StabilizerConfig setTauPanTiltMs(double ms) {
-        this.tauPanTiltMs = requirePositive(ms, "tauPanTiltMs");
-        return this;
-    }
-
-    public double tauRollMs() {
-        return tauRollMs;
-    }
-
-    /** High-pass time constant for roll, ms; {@code Double.POSITIVE_INFINITY} turns it off. */
-    public StabilizerConfig setTauRollMs(double ms) {
-        this.tauRollMs = requirePositive(ms, "tauRollMs");
-        return this;
+    public StabilizerConfig withTauRollMs(double v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, v,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
     /** Both high-pass time constants to infinity: compensate the whole integrated rotation. */
-    public StabilizerConfig setHighPassOff() {
-        this.tauPanTiltMs = Double.POSITIVE_INFINITY;
-        this.tauRollMs = Double.POSITIVE_INFINITY;
-        return this;
+    public StabilizerConfig withHighPassOff() {
+        return withTauPanTiltMs(Double.POSITIVE_INFINITY).withTauRollMs(Double.POSITIVE_INFINITY);
     }
 
-    public double resetLimitDeg() {
-        return resetLimitDeg;
+    public StabilizerConfig withResetLimitDeg(double v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                v, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    /** Saccade reset limit, degrees; {@code Double.POSITIVE_INFINITY} never resets. */
-    public StabilizerConfig setResetLimitDeg(double deg) {
-        this.resetLimitDeg = requirePositive(deg, "resetLimitDeg");
-        return this;
+    public StabilizerConfig withImuDelayUs(long v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, v, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public long imuDelayUs() {
-        return imuDelayUs;
+    public StabilizerConfig withAxisMapping(AxisMapping v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, v, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    /**
-     * How late IMU timestamps are relative to the motion they measure, us (the MPU-6150 gyro's filter
-     * delays it by about 1.9 ms). Positive shifts the IMU earlier against the events.
-     */
-    public StabilizerConfig setImuDelayUs(long us) {
-        if (Math.abs(us) > 1_000_000) {
-            throw new IllegalArgumentException("IMU delay must be within +-1 s, got " + us + " us");
-        }
-        this.imuDelayUs = us;
-        return this;
+    /** The starting gyro bias per CAMERA axis, deg/s. */
+    public StabilizerConfig withBiasDegPerS(double x, double y, double z) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, x, y, z, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public AxisMapping axisMapping() {
-        return axisMapping;
+    public StabilizerConfig withMaxExtrapolationUs(long v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, v,
+                maxImuGapUs, trackCapacity, maxTimingErrorPx);
     }
 
-    public StabilizerConfig setAxisMapping(AxisMapping m) {
-        this.axisMapping = java.util.Objects.requireNonNull(m, "axisMapping");
-        return this;
+    public StabilizerConfig withMaxImuGapUs(long v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                v, trackCapacity, maxTimingErrorPx);
     }
 
-    /** Gyro zero-rate offset per CAMERA axis (x, y, z), deg/s, subtracted from every sample. */
-    public double[] biasDegPerS() {
-        return biasDegPerS.clone();
+    public StabilizerConfig withTrackCapacity(int v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, v, maxTimingErrorPx);
     }
 
-    public StabilizerConfig setBiasDegPerS(double x, double y, double z) {
-        if (!Double.isFinite(x) || !Double.isFinite(y) || !Double.isFinite(z)) {
-            throw new IllegalArgumentException("gyro bias must be finite");
-        }
-        biasDegPerS[0] = x;
-        biasDegPerS[1] = y;
-        biasDegPerS[2] = z;
-        return this;
+    public StabilizerConfig withMaxTimingErrorPx(double v) {
+        return new StabilizerConfig(camera, lensDistortion, warpModel, integration, timing, rounding, tauPanTiltMs, tauRollMs,
+                resetLimitDeg, imuDelayUs, axisMapping, biasXDegPerS, biasYDegPerS, biasZDegPerS, maxExtrapolationUs,
+                maxImuGapUs, trackCapacity, v);
     }
 
-    public long maxExtrapolationUs() {
-        return maxExtrapolationUs;
-    }
-
-    /** How far past the newest IMU sample events are extrapolated before the transform is held, us. */
-    public StabilizerConfig setMaxExtrapolationUs(long us) {
-        if (us < 0) {
-            throw new IllegalArgumentException("max extrapolation must be >= 0 us, got " + us);
-        }
-        this.maxExtrapolationUs = us;
-        return this;
-    }
-
-    public long maxImuGapUs() {
-        return maxImuGapUs;
-    }
-
-    /** IMU intervals longer than this are not integrated (the motion in them is unknown), us. */
-    public StabilizerConfig setMaxImuGapUs(long us) {
-        if (us <= 0) {
-            throw new IllegalArgumentException("max IMU gap must be > 0 us, got " + us);
-        }
-        this.maxImuGapUs = us;
-        return this;
-    }
-
-    public int trackCapacity() {
-        return trackCapacity;
-    }
-
-    /** IMU samples of history kept for interpolating late events (8192 = 8 s at 1 kHz). */
-    public StabilizerConfig setTrackCapacity(int n) {
-        if (n < 2) {
-            throw new IllegalArgumentException("track capacity must be >= 2, got " + n);
-        }
-        this.trackCapacity = n;
-        return this;
-    }
-
-    public double maxTimingErrorPx() {
-        return maxTimingErrorPx;
-    }
-
-    /**
-     * The largest position error, at the array's corners, allowed for holding the interpolated
-     * transform constant over a short piece of an IMU interval instead of recomputing it for every
-     * event (px, default 0.1). The pieces are as long as this allows; a smaller value makes more,
-     * shorter pieces. Sub-pixel output (warpSubPixel) is always interpolated per event.
-     */
-    public StabilizerConfig setMaxTimingErrorPx(double px) {
-        if (!(px >= 1e-4 && px <= 1)) {
-            throw new IllegalArgumentException("max timing error must be within [0.0001, 1] px, got " + px);
-        }
-        this.maxTimingErrorPx = px;
-        return this;
-    }
-
-    private static double requirePositive(double v, String name) {
+    private static void requirePositive(double v, String name) {
         if (!(v > 0)) {
             throw new IllegalArgumentException(name + " must be > 0 (infinity = off), got " + v);
         }
-        return v;
     }
 }

@@ -6,9 +6,10 @@ import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.imu.GyroCalibration;
-import io.github.imusteadicam.core.imu.GyroCalibrator;
+import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.kinematics.ImuKnotBuilder;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.metrics.GaussianSharpness;
 import io.github.imusteadicam.metrics.NearestPixelSharpness;
 import io.github.imusteadicam.metrics.QualityReport;
@@ -52,26 +53,20 @@ public final class SimulatedEvaluation {
 
     /**
      * The zero-rate calibration a user would take before shaking the camera: {@code samples} IMU samples
-     * of the same simulated IMU (bias, noise) while the camera is still.
+     * of the same simulated IMU (bias, noise) while the camera is still, mapped to the camera's axes by
+     * {@code axes} (those the stabilizer is configured with).
      */
-    public static GyroCalibration calibrateWhileStill(SimulatedRecording rec, int samples) {
+    public static GyroCalibration calibrateWhileStill(SimulatedRecording rec, AxisMapping axes, int samples) {
         long durationUs = (long) Math.ceil(samples * 1e6 / rec.config().imuRateHz()) + 1000;
         SimulatedRecording still = new SyntheticDavis(
                 rec.config().toBuilder().durationUs(durationUs).seed(rec.config().seed() + 1).build(),
                 rec.scene(), StaticMotion.INSTANCE).collect();
-        GyroCalibrator cal = new GyroCalibrator(samples);
-        ImuBatch imu = still.imu;
-        for (int i = 0; i < imu.size && !cal.isComplete(); i++) {
-            cal.add(imu.gyroXDegPerS[i], imu.gyroYDegPerS[i], imu.gyroZDegPerS[i]);
-        }
-        return cal.result();
+        return ImuKnotBuilder.calibrateStill(still.imu, axes, samples);
     }
 
     /** Stabilizes {@code rec} with {@code config} in slices of {@code sliceUs} and measures it. */
     public static Result evaluate(String label, SimulatedRecording rec, StabilizerConfig config, long sliceUs, long windowUs) {
-        // FLAG keeps output index = input index, so every output event meets its own ground truth.
-        StabilizerConfig cfg = config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG);
-        Stabilizer st = new Stabilizer(cfg);
+        Stabilizer st = new Stabilizer(config);
         EventBatch events = rec.events;
         ImuBatch imu = rec.imu;
         int n = events.size;
@@ -105,7 +100,8 @@ public final class SimulatedEvaluation {
                 sliceSubY = new float[slice.size];
             }
             st.warpSubPixel(slice, sliceSubX, sliceSubY);
-            st.warp(slice, out);
+            // FLAG keeps output index = input index, so every output event meets its own ground truth.
+            st.warp(slice, out, OutputMode.FLAG);
             for (int k = 0; k < slice.size; k++) {
                 outX[first + k] = out.xPx[k];
                 outY[first + k] = out.yPx[k];

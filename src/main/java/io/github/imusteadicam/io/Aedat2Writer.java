@@ -1,9 +1,9 @@
 package io.github.imusteadicam.io;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.PixelArray;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.EventWarper;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -214,7 +214,7 @@ public final class Aedat2Writer implements RecordingWriter {
                 final int y = ey[i];
                 // Written in any case, kept only on the array: branch-free, since off-array events
                 // come mixed with the others (a quarter of them on a panning camera).
-                final int off = EventWarper.offArray(x, y, xm, ym);
+                final int off = PixelArray.offArray(x, y, xm, ym);
                 ByteViews.INT_BE.set(raw, p, ((ym - y) << yShift) | ((xm - x) << xShift) | (((ep[i] ^ polXor) & 1) << polShift));
                 ByteViews.INT_BE.set(raw, p + 4, (int) t);
                 p += (off ^ 1) << 3;

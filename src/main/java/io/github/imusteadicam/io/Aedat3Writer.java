@@ -1,9 +1,9 @@
 package io.github.imusteadicam.io;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.PixelArray;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.EventWarper;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -120,7 +120,7 @@ public final class Aedat3Writer implements RecordingWriter {
                 final long t = ets[i];
                 final int x = ex[i];
                 final int y = ey[i];
-                if (t < 0 || EventWarper.offArray(x, y, w - 1, h - 1) != 0) {
+                if (t < 0 || PixelArray.offArray(x, y, w - 1, h - 1) != 0) {
                     skipped++;
                     continue;
                 }

@@ -2,8 +2,8 @@ package io.github.imusteadicam.io;
 
 import com.google.flatbuffers.FlatBufferBuilder;
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.PixelArray;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.EventWarper;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.Arrays;
@@ -57,7 +57,7 @@ final class Aedat4PacketEncoder {
             int yi = y[i];
             // Written in any case, kept only on the array (a file cannot hold the others): branch-free,
             // since off-array events come mixed with the others.
-            int on = EventWarper.offArray(xi, yi, xMaxPx, yMaxPx) ^ 1;
+            int on = PixelArray.offArray(xi, yi, xMaxPx, yMaxPx) ^ 1;
             ByteViews.LONG_LE.set(a, p, t[i]);
             // x, y, the polarity byte and the 3 zero padding bytes in one store
             ByteViews.LONG_LE.set(a, p + 8, (xi & 0xFFFFL) | (yi & 0xFFFFL) << 16 | (pol[i] != 0 ? 1L << 32 : 0L));
@@ -90,7 +90,7 @@ final class Aedat4PacketEncoder {
 
     /** Whether event (xPx, yPx) lies on the array [0, xMaxPx] x [0, yMaxPx], so is written, but outside int16. */
     static boolean keptButTooWide(int xPx, int yPx, int xMaxPx, int yMaxPx) {
-        return (xPx != (short) xPx || yPx != (short) yPx) && EventWarper.offArray(xPx, yPx, xMaxPx, yMaxPx) == 0;
+        return (xPx != (short) xPx || yPx != (short) yPx) && PixelArray.offArray(xPx, yPx, xMaxPx, yMaxPx) == 0;
     }
 
     /** Timestamps of the first and last event written by the last {@link #events} call, us. */

@@ -116,8 +116,7 @@ final class CameraCalibrationInForce {
             return config;
         }
         double[] bias = config.biasDegPerS();
-        c.applyTo(config, SOURCE_AXES);
-        return config.setBiasDegPerS(bias[0], bias[1], bias[2]);
+        return c.applyTo(config, SOURCE_AXES).withBiasDegPerS(bias[0], bias[1], bias[2]);
     }
 
     /** Why the calibration is not used on an array of this size, or null. */

@@ -12,7 +12,7 @@ import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.Homography;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;
 import java.io.IOException;
@@ -85,7 +85,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     private static final String G_LENS = "Lens and IMU", G_MOTION = "Transform", G_EVENTS = "Events",
             G_CALIBRATION = "Calibration", G_DISPLAY = "Display";
 
-    private final SteadicamSettings settings = new SteadicamSettings(); // guarded by itself
+    /** The settings in force (an immutable value): replaced under {@link #settingsLock}, read as they are. */
+    private volatile SteadicamSettings settings = new SteadicamSettings();
+    private final Object settingsLock = new Object();
     private final float[] storedBiasDegPerS = new float[3];
     private volatile boolean coreDirty = true;
     private volatile boolean policyDirty = true;
@@ -95,7 +97,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     private PacketStabilizer engine;
     private int engineSizeX;
     private int engineSizeY;
-    private boolean calibrationRunning;
     private String calibrationText = "not calibrated";
     /** The camera calibration over the settings (file or motion estimate); outside Defaults. */
     private final CameraCalibrationInForce cameraCalibration;
@@ -129,7 +130,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     public ImuSteadicam(AEChip chip) {
         super(chip);
-        readSettings(settings);
+        settings = readSettings();
         readDisplaySwitches();
         // Read past EventFilter.getFloat: what that records is what jAER's Defaults button clears, and the
         // calibration is a measurement of this camera, not a setting (EraseCalibration forgets it).
@@ -220,21 +221,20 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         }
     }
 
-    /** Reads every setting from the preferences into {@code s} (a stored value, else the default). */
-    private void readSettings(SteadicamSettings s) {
+    /** Every setting from the preferences (a stored value, else the default). */
+    private SteadicamSettings readSettings() {
         SteadicamSettings d = new SteadicamSettings();
-        s.tauPanTiltMs = getFloat("tauPanTiltMs", d.tauPanTiltMs);
-        s.tauRollMs = getFloat("tauRollMs", d.tauRollMs);
-        s.resetLimitDeg = getFloat("resetLimitDeg", d.resetLimitDeg);
-        s.lensFocalLengthMm = getFloat("lensFocalLengthMm", d.lensFocalLengthMm);
-        s.warpModel = getEnum("warpModel", WarpModel.class, d.warpModel);
-        s.integration = getEnum("integration", IntegrationMethod.class, d.integration);
-        s.imuTimeOffsetMs = getFloat("imuTimeOffsetMs", d.imuTimeOffsetMs);
-        s.axisPreset = getEnum("axisPreset", AxisPreset.class, d.axisPreset);
-        s.offArrayPolicy = getEnum("offArrayPolicy", OffArrayPolicy.class, d.offArrayPolicy);
-        s.lateEvents = getEnum("lateEvents", LateEventPolicy.class, d.lateEvents);
-        s.bufferLimitMs = getFloat("bufferLimitMs", d.bufferLimitMs);
-        s.calibrationSamples = getInt("calibrationSamples", d.calibrationSamples);
+        OutputMode offArray = getEnum("offArrayPolicy", OutputMode.class, d.offArrayPolicy());
+        if (offArray == OutputMode.COUNT_ONLY) {
+            offArray = d.offArrayPolicy(); // the filter cannot leave events off the array in a packet
+        }
+        return new SteadicamSettings(getFloat("tauPanTiltMs", d.tauPanTiltMs()), getFloat("tauRollMs", d.tauRollMs()),
+                getFloat("resetLimitDeg", d.resetLimitDeg()), getFloat("lensFocalLengthMm", d.lensFocalLengthMm()),
+                getEnum("warpModel", WarpModel.class, d.warpModel()),
+                getEnum("integration", IntegrationMethod.class, d.integration()),
+                getFloat("imuTimeOffsetMs", d.imuTimeOffsetMs()), getEnum("axisPreset", AxisPreset.class, d.axisPreset()),
+                offArray, getEnum("lateEvents", LateEventPolicy.class, d.lateEvents()),
+                getFloat("bufferLimitMs", d.bufferLimitMs()), getInt("calibrationSamples", d.calibrationSamples()));
     }
 
     /**
@@ -250,10 +250,10 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         }
         SteadicamSettings old;
         SteadicamSettings now;
-        synchronized (settings) {
-            old = settings.copy();
-            readSettings(settings);
-            now = settings.copy();
+        synchronized (settingsLock) {
+            old = settings;
+            settings = readSettings();
+            now = settings;
         }
         boolean oldShow = showOverlay;
         boolean oldShowText = showOverlayText;
@@ -288,18 +288,18 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     /** Tells listeners (jAER's panel) about every setting that differs between {@code a} and {@code b}; true if any did. */
     private boolean fireChanges(SteadicamSettings a, SteadicamSettings b) {
-        boolean changed = fire("tauPanTiltMs", a.tauPanTiltMs, b.tauPanTiltMs);
-        changed |= fire("tauRollMs", a.tauRollMs, b.tauRollMs);
-        changed |= fire("resetLimitDeg", a.resetLimitDeg, b.resetLimitDeg);
-        changed |= fire("lensFocalLengthMm", a.lensFocalLengthMm, b.lensFocalLengthMm);
-        changed |= fire("warpModel", a.warpModel, b.warpModel);
-        changed |= fire("integration", a.integration, b.integration);
-        changed |= fire("imuTimeOffsetMs", a.imuTimeOffsetMs, b.imuTimeOffsetMs);
-        changed |= fire("axisPreset", a.axisPreset, b.axisPreset);
-        changed |= fire("offArrayPolicy", a.offArrayPolicy, b.offArrayPolicy);
-        changed |= fire("lateEvents", a.lateEvents, b.lateEvents);
-        changed |= fire("bufferLimitMs", a.bufferLimitMs, b.bufferLimitMs);
-        changed |= fire("calibrationSamples", a.calibrationSamples, b.calibrationSamples);
+        boolean changed = fire("tauPanTiltMs", a.tauPanTiltMs(), b.tauPanTiltMs());
+        changed |= fire("tauRollMs", a.tauRollMs(), b.tauRollMs());
+        changed |= fire("resetLimitDeg", a.resetLimitDeg(), b.resetLimitDeg());
+        changed |= fire("lensFocalLengthMm", a.lensFocalLengthMm(), b.lensFocalLengthMm());
+        changed |= fire("warpModel", a.warpModel(), b.warpModel());
+        changed |= fire("integration", a.integration(), b.integration());
+        changed |= fire("imuTimeOffsetMs", a.imuTimeOffsetMs(), b.imuTimeOffsetMs());
+        changed |= fire("axisPreset", a.axisPreset(), b.axisPreset());
+        changed |= fire("offArrayPolicy", a.offArrayPolicy(), b.offArrayPolicy());
+        changed |= fire("lateEvents", a.lateEvents(), b.lateEvents());
+        changed |= fire("bufferLimitMs", a.bufferLimitMs(), b.bufferLimitMs());
+        changed |= fire("calibrationSamples", a.calibrationSamples(), b.calibrationSamples());
         return changed;
     }
 
@@ -358,8 +358,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** A fault on the filtering thread: the packet engine may be half-way through, so the next packet builds a new one. */
     private void filteringFault(String where, Throwable e) {
         fault(where, e);
-        engine = null; // rebuilt with the stored gyro bias; held events (BUFFER) are dropped with it
-        calibrationRunning = false;
+        engine = null; // rebuilt with the stored gyro bias; held events (BUFFER) are dropped with it, and a calibration
     }
 
     /** Counts an unexpected exception of an entry point; the first is logged with its cause, all show in the status. */
@@ -467,9 +466,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (engine == null || coreDirty || w != engineSizeX || h != engineSizeY) {
             coreDirty = false;
             SteadicamSettings s;
-            synchronized (settings) {
-                s = settings.copy();
-            }
+            s = settings;
             CameraGeometry camera = s.camera(w, h, pitchUm(chip.getPixelWidthUm()), pitchUm(chip.getPixelHeightUm()));
             double[] bias = engine != null ? engine.stabilizer().biasDegPerS()
                     : new double[] {storedBiasDegPerS[0], storedBiasDegPerS[1], storedBiasDegPerS[2]};
@@ -490,11 +487,9 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
         if (policyDirty) {
             policyDirty = false;
             SteadicamSettings s;
-            synchronized (settings) {
-                s = settings.copy();
-            }
+            s = settings;
             engine.setChip(h, chip.getEventExtractor());
-            engine.setPolicies(s.offArrayPolicy, s.lateEvents, s.bufferLimitUs());
+            engine.setPolicies(s.offArrayPolicy(), s.lateEvents(), s.bufferLimitUs());
         }
     }
 
@@ -505,21 +500,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     private void afterPacket() {
         Stabilizer stab = engine.stabilizer();
-        if (calibrationRunning && !stab.isCalibrating()) {
-            calibrationRunning = false;
-            GyroCalibration r = stab.lastCalibration();
-            if (r != null) {
-                calibrationText = r.message();
-                if (r.accepted()) {
-                    double[] b = stab.biasDegPerS();
-                    storeBias(b);
-                    log.info("ImuSteadicam: " + r.message());
-                } else {
-                    log.warning("ImuSteadicam: " + r.message());
-                }
-            }
-        }
-        pollMotionCalibration();
+        pollCalibration();
         String state = engine.presence.noImu() ? "noImu" : stab.hasImu() ? "stabilizing" : "waiting";
         if (!state.equals(lastLoggedState)) {
             lastLoggedState = state;
@@ -532,40 +513,58 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             log.log(state.equals("noImu") ? Level.WARNING : Level.INFO, "ImuSteadicam: " + text);
         }
         stabilizing = state.equals("stabilizing");
-        statusField.maybeShow(stab.isCalibrating() ? "calibrating" : state, this::getStatus);
+        CalibrationRun<?> run = engine.calibrationRun;
+        statusField.maybeShow(run instanceof StillCalibrationRun ? "calibrating" : state, this::getStatus);
         String text = stateText;
         // Only a copy of the transform here: the overlay's geometry is made when it is drawn.
         double[] h = new double[9];
         stab.currentTransform(h);
-        MotionCalibrationRun run = engine.motionRun;
-        String cal = stab.isCalibrating()
-                ? String.format(Locale.ROOT, "calibrating gyro: %.0f %% (keep the camera still)%s", 100 * stab.calibrationProgress(),
-                        stab.imuCheck().unusable() == 0 ? ""
-                                : String.format(Locale.ROOT, "; %,d unusable gyro samples skipped", stab.imuCheck().unusable()))
-                : run != null ? run.text() : calibrationText;
+        String cal = run == null ? calibrationText : run.text() + (stab.imuCheck().unusable() == 0 ? ""
+                : String.format(Locale.ROOT, "; %,d unusable gyro samples skipped", stab.imuCheck().unusable()));
         overlayInputs = new OverlayInputs(h, engineSizeX, engineSizeY,
                 stabilizing ? "IMU Steadicam: stabilizing" : "IMU Steadicam: " + text, cal, stabilizing);
     }
 
-    /** Hands a finished CalibrateFromMotion's result over: applied and stored when it sharpens the view. */
-    private void pollMotionCalibration() {
-        MotionCalibrationRun run = engine.motionRun;
+    /** Hands a finished calibration's result over (filtering thread, once per packet). */
+    private void pollCalibration() {
+        CalibrationRun<?> run = engine.calibrationRun;
         if (run == null) {
             return;
         }
-        MotionCalibrationRun.Result r;
+        Object r;
         try {
             r = run.poll();
         } catch (IllegalStateException e) {
-            engine.motionRun = null;
-            calibrationText = "calibration from motion failed: " + e.getMessage();
+            engine.calibrationRun = null;
+            calibrationText = "calibration failed: " + e.getMessage();
             log.log(Level.WARNING, "ImuSteadicam: " + calibrationText, e.getCause());
             return;
         }
         if (r == null) {
             return;
         }
-        engine.motionRun = null;
+        engine.calibrationRun = null;
+        if (r instanceof GyroCalibration g) {
+            stillCalibrated(g);
+        } else {
+            motionCalibrated((MotionCalibrationRun) run, (MotionCalibrationRun.Result) r);
+        }
+    }
+
+    /** A Calibrate Gyro verdict: an accepted bias goes to the IMU side and is stored; a refusal shows with its reason. */
+    private void stillCalibrated(GyroCalibration g) {
+        engine.stabilizer().applyCalibration(g);
+        calibrationText = g.message();
+        if (g.accepted()) {
+            storeBias(engine.stabilizer().biasDegPerS());
+            log.info("ImuSteadicam: " + g.message());
+        } else {
+            log.warning("ImuSteadicam: " + g.message());
+        }
+    }
+
+    /** A CalibrateFromMotion result: applied and stored when it sharpens the view. */
+    private void motionCalibrated(MotionCalibrationRun run, MotionCalibrationRun.Result r) {
         MotionCalibration m = r.calibration();
         if (!m.ok()) {
             calibrationText = "calibration from motion: " + m.message() + "; nothing changed";
@@ -652,7 +651,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     /** The calibration line of the overlay and status (for tests). */
     String calibrationText() {
-        MotionCalibrationRun run = engine == null ? null : engine.motionRun;
+        CalibrationRun<?> run = engine == null ? null : engine.calibrationRun;
         return run != null ? run.text() : calibrationText;
     }
 
@@ -673,7 +672,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             double[] b = e.stabilizer().biasDegPerS();
             boolean calibrated = b[0] != 0 || b[1] != 0 || b[2] != 0;
             CameraProvenance sources;
-            synchronized (settings) {
+            synchronized (settingsLock) {
                 sources = settings.provenance(calibrated);
             }
             status = "stabilizing: " + e.summary() + "; " + sources.describe(e.stabilizer().config(), chip.getPixelWidthUm());
@@ -746,66 +745,66 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     @Preferred
     public float getTauPanTiltMs() {
-        return settings.tauPanTiltMs;
+        return settings.tauPanTiltMs();
     }
 
     @Preferred
     public void setTauPanTiltMs(float ms) {
         float v = clamp("tauPanTiltMs", ms);
         float old;
-        synchronized (settings) {
-            old = settings.tauPanTiltMs;
-            settings.tauPanTiltMs = v;
+        synchronized (settingsLock) {
+            old = settings.tauPanTiltMs();
+            settings = settings.withTauPanTiltMs(v);
         }
         changed("tauPanTiltMs", old, v, true);
     }
 
     public float getTauRollMs() {
-        return settings.tauRollMs;
+        return settings.tauRollMs();
     }
 
     public void setTauRollMs(float ms) {
         float v = clamp("tauRollMs", ms);
         float old;
-        synchronized (settings) {
-            old = settings.tauRollMs;
-            settings.tauRollMs = v;
+        synchronized (settingsLock) {
+            old = settings.tauRollMs();
+            settings = settings.withTauRollMs(v);
         }
         changed("tauRollMs", old, v, true);
     }
 
     public float getResetLimitDeg() {
-        return settings.resetLimitDeg;
+        return settings.resetLimitDeg();
     }
 
     public void setResetLimitDeg(float deg) {
         float v = clamp("resetLimitDeg", deg);
         float old;
-        synchronized (settings) {
-            old = settings.resetLimitDeg;
-            settings.resetLimitDeg = v;
+        synchronized (settingsLock) {
+            old = settings.resetLimitDeg();
+            settings = settings.withResetLimitDeg(v);
         }
         changed("resetLimitDeg", old, v, true);
     }
 
     @Preferred
     public float getLensFocalLengthMm() {
-        return settings.lensFocalLengthMm;
+        return settings.lensFocalLengthMm();
     }
 
     @Preferred
     public void setLensFocalLengthMm(float mm) {
         float v = clamp("lensFocalLengthMm", mm);
         float old;
-        synchronized (settings) {
-            old = settings.lensFocalLengthMm;
-            settings.lensFocalLengthMm = v;
+        synchronized (settingsLock) {
+            old = settings.lensFocalLengthMm();
+            settings = settings.withLensFocalLengthMm(v);
         }
         changed("lensFocalLengthMm", old, v, true);
     }
 
     public WarpModel getWarpModel() {
-        return settings.warpModel;
+        return settings.warpModel();
     }
 
     public void setWarpModel(WarpModel m) {
@@ -813,15 +812,15 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             return;
         }
         WarpModel old;
-        synchronized (settings) {
-            old = settings.warpModel;
-            settings.warpModel = m;
+        synchronized (settingsLock) {
+            old = settings.warpModel();
+            settings = settings.withWarpModel(m);
         }
         changed("warpModel", old, m, true);
     }
 
     public IntegrationMethod getIntegration() {
-        return settings.integration;
+        return settings.integration();
     }
 
     public void setIntegration(IntegrationMethod m) {
@@ -829,29 +828,29 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             return;
         }
         IntegrationMethod old;
-        synchronized (settings) {
-            old = settings.integration;
-            settings.integration = m;
+        synchronized (settingsLock) {
+            old = settings.integration();
+            settings = settings.withIntegration(m);
         }
         changed("integration", old, m, true);
     }
 
     public float getImuTimeOffsetMs() {
-        return settings.imuTimeOffsetMs;
+        return settings.imuTimeOffsetMs();
     }
 
     public void setImuTimeOffsetMs(float ms) {
         float v = clamp("imuTimeOffsetMs", ms);
         float old;
-        synchronized (settings) {
-            old = settings.imuTimeOffsetMs;
-            settings.imuTimeOffsetMs = v;
+        synchronized (settingsLock) {
+            old = settings.imuTimeOffsetMs();
+            settings = settings.withImuTimeOffsetMs(v);
         }
         changed("imuTimeOffsetMs", old, v, true);
     }
 
     public AxisPreset getAxisPreset() {
-        return settings.axisPreset;
+        return settings.axisPreset();
     }
 
     public void setAxisPreset(AxisPreset p) {
@@ -859,32 +858,33 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             return;
         }
         AxisPreset old;
-        synchronized (settings) {
-            old = settings.axisPreset;
-            settings.axisPreset = p;
+        synchronized (settingsLock) {
+            old = settings.axisPreset();
+            settings = settings.withAxisPreset(p);
         }
         changed("axisPreset", old, p, true);
     }
 
-    public OffArrayPolicy getOffArrayPolicy() {
-        return settings.offArrayPolicy;
+    public OutputMode getOffArrayPolicy() {
+        return settings.offArrayPolicy();
     }
 
-    public void setOffArrayPolicy(OffArrayPolicy p) {
-        if (p == null) {
+    /** DROP or FLAG (jAER's filteredOut); COUNT_ONLY would leave events off the array in the packet, so it is refused. */
+    public void setOffArrayPolicy(OutputMode p) {
+        if (p == null || p == OutputMode.COUNT_ONLY) {
             return;
         }
-        OffArrayPolicy old;
-        synchronized (settings) {
-            old = settings.offArrayPolicy;
-            settings.offArrayPolicy = p;
+        OutputMode old;
+        synchronized (settingsLock) {
+            old = settings.offArrayPolicy();
+            settings = settings.withOffArrayPolicy(p);
         }
         changed("offArrayPolicy", old, p, false);
     }
 
     @Preferred
     public LateEventPolicy getLateEvents() {
-        return settings.lateEvents;
+        return settings.lateEvents();
     }
 
     @Preferred
@@ -893,37 +893,37 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             return;
         }
         LateEventPolicy old;
-        synchronized (settings) {
-            old = settings.lateEvents;
-            settings.lateEvents = p;
+        synchronized (settingsLock) {
+            old = settings.lateEvents();
+            settings = settings.withLateEvents(p);
         }
         changed("lateEvents", old, p, false);
     }
 
     public float getBufferLimitMs() {
-        return settings.bufferLimitMs;
+        return settings.bufferLimitMs();
     }
 
     public void setBufferLimitMs(float ms) {
         float v = clamp("bufferLimitMs", ms);
         float old;
-        synchronized (settings) {
-            old = settings.bufferLimitMs;
-            settings.bufferLimitMs = v;
+        synchronized (settingsLock) {
+            old = settings.bufferLimitMs();
+            settings = settings.withBufferLimitMs(v);
         }
         changed("bufferLimitMs", old, v, false);
     }
 
     public int getCalibrationSamples() {
-        return settings.calibrationSamples;
+        return settings.calibrationSamples();
     }
 
     public void setCalibrationSamples(int n) {
         int v = SteadicamSettings.RANGES.get("calibrationSamples").clamp(n);
         int old;
-        synchronized (settings) {
-            old = settings.calibrationSamples;
-            settings.calibrationSamples = v;
+        synchronized (settingsLock) {
+            old = settings.calibrationSamples();
+            settings = settings.withCalibrationSamples(v);
         }
         changed("calibrationSamples", old, v, false);
     }
@@ -935,28 +935,30 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     // ---- buttons ----------------------------------------------------------------------------------
 
-    /** Starts the stillness-checked zero-rate capture; the result shows in the annotation and status. */
+    /**
+     * Starts the zero-rate capture, judged in the background by the gyro, the accelerometer and the
+     * events; the result shows in the annotation and status.
+     */
     @Preferred
     public void doCalibrateGyro() {
         int n = getCalibrationSamples();
-        commands.add(e -> {
-            e.stabilizer().startCalibration(n);
-            calibrationRunning = true;
-            calibrationText = "calibrating gyro: keep the camera still";
-        });
+        commands.add(e -> startRun(e, new StillCalibrationRun(e.stabilizer().config(), n)));
+    }
+
+    /** Replaces the calibration running, if any, by {@code run} (filtering thread). */
+    private void startRun(PacketStabilizer e, CalibrationRun<?> run) {
+        if (e.calibrationRun != null) {
+            e.calibrationRun.cancel();
+        }
+        e.calibrationRun = run;
+        calibrationText = run.text();
     }
 
     /** Collects motionCalibrationSeconds of events and IMU while the user moves the camera, then estimates in the background. */
     @Preferred
     public void doCalibrateFromMotion() {
         double seconds = getMotionCalibrationSeconds();
-        commands.add(e -> {
-            if (e.motionRun != null) {
-                e.motionRun.cancel();
-            }
-            e.motionRun = new MotionCalibrationRun(e.stabilizer().config(), seconds);
-            calibrationText = e.motionRun.text();
-        });
+        commands.add(e -> startRun(e, new MotionCalibrationRun(e.stabilizer().config(), seconds)));
     }
 
     /** Opens a file chooser for a DV calibration file (dv-processing JSON, DV XML). */
@@ -1011,15 +1013,13 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
 
     public void doEraseCalibration() {
         commands.add(e -> {
-            if (e.motionRun != null) {
-                e.motionRun.cancel();
-                e.motionRun = null;
+            if (e.calibrationRun != null) {
+                e.calibrationRun.cancel();
+                e.calibrationRun = null;
             }
             cameraCalibration.clear();
             calibrationFile = "";
             coreDirty = true;
-            e.stabilizer().cancelCalibration();
-            calibrationRunning = false;
             e.stabilizer().setBiasDegPerS(0, 0, 0);
             storeBias(new double[3]);
             calibrationText = "calibration erased: gyro bias (0, 0, 0), no camera calibration (the lens settings apply)";

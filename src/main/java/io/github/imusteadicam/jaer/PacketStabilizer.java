@@ -4,7 +4,7 @@ import eu.seebetter.ini.chips.davis.imu.IMUSample;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.warp.ConstantWarp;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.Locale;
@@ -36,8 +36,8 @@ final class PacketStabilizer {
     static final int MAX_HELD_EVENTS = 1 << 20;
 
     private final Stabilizer stabilizer;
-    /** The CalibrateFromMotion in progress, fed with the packets' raw events and IMU; null when none runs. */
-    MotionCalibrationRun motionRun;
+    /** The calibration in progress (Calibrate Gyro or From Motion), fed with the raw events and IMU; null when none runs. */
+    CalibrationRun<?> calibrationRun;
     final TimestampUnwrapper eventClock = new TimestampUnwrapper(EVENT_JUMP_US);
     final TimestampUnwrapper imuClock = new TimestampUnwrapper(IMU_JUMP_US);
     /** The IMU stream already reset for a jump: the event stream's jump in the same slice is the same one. */
@@ -55,7 +55,7 @@ final class PacketStabilizer {
 
     private int sizeYm1;
     private EventExtractor2D extractor;
-    private OffArrayPolicy offArrayPolicy = OffArrayPolicy.FLAG;
+    private OutputMode offArrayPolicy = OutputMode.FLAG;
     private LateEventPolicy latePolicy = LateEventPolicy.AUTO;
     /**
      * IMU that comes this much later than events it covers means the source delivers IMU after the
@@ -90,7 +90,7 @@ final class PacketStabilizer {
         this.extractor = extractor;
     }
 
-    void setPolicies(OffArrayPolicy offArray, LateEventPolicy late, long bufferLimitUs) {
+    void setPolicies(OutputMode offArray, LateEventPolicy late, long bufferLimitUs) {
         this.offArrayPolicy = offArray;
         this.latePolicy = late;
         this.bufferLimitUs = bufferLimitUs;
@@ -143,7 +143,7 @@ final class PacketStabilizer {
             }
         }
         presence.imuSample();
-        MotionCalibrationRun run = motionRun;
+        CalibrationRun<?> run = calibrationRun;
         if (run != null) {
             run.addImuSample(s.getTimestampUs(), s.getGyroTiltX(), s.getGyroYawY(), s.getGyroRollZ(),
                     s.getAccelX(), s.getAccelY(), s.getAccelZ());
@@ -197,7 +197,7 @@ final class PacketStabilizer {
         if (legacy) {
             addLegacyImu((ApsDvsEventPacket<?>) in);
         }
-        if (motionRun != null && motionRun.collecting()) {
+        if (calibrationRun != null && calibrationRun.collecting()) {
             collectForCalibration(in, legacy);
         }
         try {
@@ -212,13 +212,13 @@ final class PacketStabilizer {
         }
     }
 
-    /** Hands the packet's DVS events, as they came (core pixels, raw times), to the running CalibrateFromMotion. */
+    /** Hands the packet's DVS events, as they came (core pixels, raw times), to the running calibration. */
     private void collectForCalibration(EventPacket<? extends BasicEvent> in, boolean legacy) {
         final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
         for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
             BasicEvent e = el[i];
-            motionRun.addEvent(e.timestamp, e.x, sizeYm1 - e.y);
+            calibrationRun.addEvent(e.timestamp, e.x, sizeYm1 - e.y);
         }
     }
 
@@ -351,14 +351,14 @@ final class PacketStabilizer {
             if (near) {
                 clock.advanceTo(lastRaw, lastUs);
             }
-            st.countWarped(pieceN, pieceOff);
+            st.countWarped(pieceN, pieceOff, offArrayPolicy);
             n += pieceN;
             off += pieceOff;
         }
         newestEventUs = newest;
         eventsIn += n;
         eventsOut += n - off;
-        if (offArrayPolicy == OffArrayPolicy.DROP) {
+        if (offArrayPolicy == OutputMode.DROP) {
             offArrayDropped += off;
             if (off > 0) {
                 compactInPlace(in);
@@ -490,7 +490,7 @@ final class PacketStabilizer {
         batch.size = r;
         boolean warp = !noImu && stabilizer.hasImu();
         if (warp) {
-            stabilizer.warpInPlace(batch);
+            stabilizer.warpInPlace(batch, OutputMode.FLAG);
         } else {
             Arrays.fill(batch.flags, 0, r, (byte) 0);
             passedThrough += r;
@@ -538,7 +538,7 @@ final class PacketStabilizer {
 
     private void release(OutputEventIterator oi, BasicEvent src, int k, boolean warped) {
         if (batch.flags[k] != 0) {
-            if (offArrayPolicy == OffArrayPolicy.DROP) {
+            if (offArrayPolicy == OutputMode.DROP) {
                 offArrayDropped++;
                 return;
             }

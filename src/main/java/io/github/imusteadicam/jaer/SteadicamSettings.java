@@ -6,18 +6,30 @@ import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.core.camera.CameraProvenance;
 import io.github.imusteadicam.core.camera.ParameterSource;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
 
 /**
- * The filter's settings as plain values (what the GUI shows and the preferences store), their valid
- * ranges, and the core configuration they make. Kept apart from the filter so that the mapping from
+ * The filter's settings as an immutable value (what the GUI shows and the preferences store; each
+ * {@code withX} returns a new one), their valid ranges, and the core configuration they make. Kept apart from the filter so that the mapping from
  * GUI units (ms, float) to the core's (us, double) is testable without jAER.
  */
-public final class SteadicamSettings {
+public record SteadicamSettings(
+        float tauPanTiltMs,
+        float tauRollMs,
+        float resetLimitDeg,
+        float lensFocalLengthMm,
+        WarpModel warpModel,
+        IntegrationMethod integration,
+        float imuTimeOffsetMs,
+        AxisPreset axisPreset,
+        OutputMode offArrayPolicy,
+        LateEventPolicy lateEvents,
+        float bufferLimitMs,
+        int calibrationSamples) {
 
     /** Closed range of a numeric property, in the property's own unit. */
     public record Range(double min, double max) {
@@ -53,35 +65,68 @@ public final class SteadicamSettings {
         RANGES = Collections.unmodifiableMap(m);
     }
 
-    // the live view's mode and the one default lens, both from the core
-    public float tauPanTiltMs = (float) StabilizationMode.VIEWER_DEFAULT.tauMs();
-    public float tauRollMs = (float) StabilizationMode.VIEWER_DEFAULT.tauMs();
-    public float resetLimitDeg = (float) StabilizationMode.VIEWER_DEFAULT.resetLimitDeg();
-    public float lensFocalLengthMm = (float) CameraGeometry.DEFAULT_FOCAL_LENGTH_MM;
-    public WarpModel warpModel = WarpModel.ROTATION;
-    public IntegrationMethod integration = IntegrationMethod.QUATERNION;
-    public float imuTimeOffsetMs = 0;
-    public AxisPreset axisPreset = AxisPreset.JAER_IMUSAMPLE;
-    public OffArrayPolicy offArrayPolicy = OffArrayPolicy.FLAG;
-    public LateEventPolicy lateEvents = LateEventPolicy.AUTO;
-    public float bufferLimitMs = 100;
-    public int calibrationSamples = 1000;
+    /** The defaults: the live view's mode and the one default lens, both from the core. */
+    public SteadicamSettings() {
+        this((float) StabilizationMode.VIEWER_DEFAULT.tauMs(), (float) StabilizationMode.VIEWER_DEFAULT.tauMs(),
+                (float) StabilizationMode.VIEWER_DEFAULT.resetLimitDeg(), (float) CameraGeometry.DEFAULT_FOCAL_LENGTH_MM,
+                WarpModel.ROTATION, IntegrationMethod.QUATERNION, 0, AxisPreset.JAER_IMUSAMPLE, OutputMode.FLAG,
+                LateEventPolicy.AUTO, 100, 1000);
+    }
 
-    public SteadicamSettings copy() {
-        SteadicamSettings s = new SteadicamSettings();
-        s.tauPanTiltMs = tauPanTiltMs;
-        s.tauRollMs = tauRollMs;
-        s.resetLimitDeg = resetLimitDeg;
-        s.lensFocalLengthMm = lensFocalLengthMm;
-        s.warpModel = warpModel;
-        s.integration = integration;
-        s.imuTimeOffsetMs = imuTimeOffsetMs;
-        s.axisPreset = axisPreset;
-        s.offArrayPolicy = offArrayPolicy;
-        s.lateEvents = lateEvents;
-        s.bufferLimitMs = bufferLimitMs;
-        s.calibrationSamples = calibrationSamples;
-        return s;
+    public SteadicamSettings {
+        java.util.Objects.requireNonNull(warpModel, "warpModel");
+        java.util.Objects.requireNonNull(integration, "integration");
+        java.util.Objects.requireNonNull(axisPreset, "axisPreset");
+        java.util.Objects.requireNonNull(offArrayPolicy, "offArrayPolicy");
+        java.util.Objects.requireNonNull(lateEvents, "lateEvents");
+    }
+
+    public SteadicamSettings withTauPanTiltMs(float v) {
+        return new SteadicamSettings(v, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withTauRollMs(float v) {
+        return new SteadicamSettings(tauPanTiltMs, v, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withResetLimitDeg(float v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, v, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withLensFocalLengthMm(float v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, v, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withWarpModel(WarpModel v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, v, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withIntegration(IntegrationMethod v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, v, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withImuTimeOffsetMs(float v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, v, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withAxisPreset(AxisPreset v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, v, offArrayPolicy, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withOffArrayPolicy(OutputMode v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, v, lateEvents, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withLateEvents(LateEventPolicy v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, v, bufferLimitMs, calibrationSamples);
+    }
+
+    public SteadicamSettings withBufferLimitMs(float v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, v, calibrationSamples);
+    }
+
+    public SteadicamSettings withCalibrationSamples(int v) {
+        return new SteadicamSettings(tauPanTiltMs, tauRollMs, resetLimitDeg, lensFocalLengthMm, warpModel, integration, imuTimeOffsetMs, axisPreset, offArrayPolicy, lateEvents, bufferLimitMs, v);
     }
 
     /**
@@ -94,23 +139,17 @@ public final class SteadicamSettings {
         return new CameraGeometry(widthPx, heightPx, fxPx, fyPx, (widthPx - 1) / 2.0, (heightPx - 1) / 2.0);
     }
 
-    /**
-     * The core configuration of these settings for a camera and a gyro bias (camera axes, deg/s). The
-     * core always FLAGs off-array events here: the filter applies the DROP/FLAG policy itself, on the
-     * jAER events.
-     */
+    /** The core configuration of these settings for a camera and a gyro bias (camera axes, deg/s). */
     public StabilizerConfig toConfig(CameraGeometry camera, double[] biasDegPerS) {
-        StabilizerConfig c = new StabilizerConfig(camera)
-                .setWarpModel(warpModel)
-                .setIntegration(integration)
-                .setOffArrayPolicy(OffArrayPolicy.FLAG)
-                .setTauPanTiltMs(tauOrOff(tauPanTiltMs))
-                .setTauRollMs(tauOrOff(tauRollMs))
-                .setResetLimitDeg(resetLimitDeg)
-                .setImuDelayUs(Math.round(imuTimeOffsetMs * 1000.0))
-                .setAxisMapping(axisPreset.mapping());
-        c.setBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
-        return c;
+        return new StabilizerConfig(camera)
+                .withWarpModel(warpModel)
+                .withIntegration(integration)
+                .withTauPanTiltMs(tauOrOff(tauPanTiltMs))
+                .withTauRollMs(tauOrOff(tauRollMs))
+                .withResetLimitDeg(resetLimitDeg)
+                .withImuDelayUs(Math.round(imuTimeOffsetMs * 1000.0))
+                .withAxisMapping(axisPreset.mapping())
+                .withBiasDegPerS(biasDegPerS[0], biasDegPerS[1], biasDegPerS[2]);
     }
 
     /** jAER has no infinity in a text field: 0 ms means "no high-pass" (the transform never relaxes). */

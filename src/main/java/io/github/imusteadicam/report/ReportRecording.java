@@ -6,7 +6,7 @@ import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
 import io.github.imusteadicam.core.imu.AxisMapping;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -47,6 +47,9 @@ public final class ReportRecording {
     /** True when collection stopped at the event limit. */
     public boolean truncated;
 
+    /** FLAG keeps indices: each event's flag and position line up with its raw copy. */
+    public static final OutputMode OUTPUT_MODE = OutputMode.FLAG;
+
     private ReportRecording() {}
 
     /**
@@ -57,9 +60,9 @@ public final class ReportRecording {
             int maxEvents, boolean holdBack) throws IOException {
         ReportRecording r = new ReportRecording();
         r.info = reader.info();
-        r.config = config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG);
+        r.config = config;
         Stabilizer st = new Stabilizer(r.config);
-        ChunkStabilizer feeder = new ChunkStabilizer(st, holdBack);
+        ChunkStabilizer feeder = new ChunkStabilizer(st, OUTPUT_MODE, holdBack);
         AxisMapping axes = r.config.axisMapping();
         double[] cam = new double[3];
         double[] centre = new double[2];

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.eval.SimulatedEvaluation;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.sim.SimulatedRecording;
@@ -19,8 +19,8 @@ class ChunkStabilizerTest {
 
     /** Runs the recording through in 10 ms slices; returns the counts and checks the output order. */
     static StabilizerStats run(boolean holdBack, long[] written) {
-        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(REC.camera())).setOffArrayPolicy(OffArrayPolicy.FLAG);
-        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), holdBack);
+        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(REC.camera()));
+        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), OutputMode.FLAG, holdBack);
         RecordingChunk chunk = new RecordingChunk(1024, 64);
         long last = Long.MIN_VALUE;
         try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
@@ -70,7 +70,7 @@ class ChunkStabilizerTest {
     @Test
     void heldEventsAreBounded() {
         StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(REC.camera()));
-        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), true, 100);
+        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(cfg), OutputMode.DROP, true, 100);
         RecordingChunk chunk = new RecordingChunk(1024, 64);
         try (SimulatedRecordingReader r = new SimulatedRecordingReader(REC, "sim")) {
             while (r.read(chunk)) {

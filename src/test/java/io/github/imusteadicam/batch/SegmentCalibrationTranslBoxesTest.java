@@ -36,7 +36,7 @@ class SegmentCalibrationTranslBoxesTest {
         List<long[]> times = new ArrayList<>();
         List<double[]> rates = new ArrayList<>();
         try (RecordingReader r = RecordingFiles.open(file)) {
-            config = new StabilizerConfig(CameraGeometry.fromLens(240, 180, 18.5, 4.5)).setAxisMapping(r.info().gyroAxes());
+            config = new StabilizerConfig(CameraGeometry.fromLens(240, 180, 18.5, 4.5)).withAxisMapping(r.info().gyroAxes());
             RecordingChunk c = new RecordingChunk(1 << 16, 1024);
             double[] cam = new double[3];
             while (r.read(c)) {
@@ -84,7 +84,7 @@ class SegmentCalibrationTranslBoxesTest {
         GyroCalibration v;
         try (RecordingReader r = RecordingFiles.open(aedat)) {
             StabilizerConfig config = new StabilizerConfig(CameraGeometry.fromLens(r.info().widthPx(), r.info().heightPx(),
-                    18.5, 4.5)).setAxisMapping(r.info().gyroAxes());
+                    18.5, 4.5)).withAxisMapping(r.info().gyroAxes());
             v = SegmentCalibration.measure(r, config, 0, 1_000_000);
         }
         System.out.println(v.message());

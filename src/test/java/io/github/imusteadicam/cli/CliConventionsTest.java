@@ -42,11 +42,19 @@ class CliConventionsTest {
     void enumValuesAreCaseInsensitive() throws Exception {
         Path out = tmp.resolve("o.aedat");
         CliRun r = CliRun.of("stabilize", pan().toString(), "-o", out.toString(), "--model", "rotation", "--timing",
-                "Interpolated", "--integration", "quaternion", "--off-array", "drop");
+                "Interpolated", "--integration", "quaternion");
         assertEquals(0, r.exitCode(), r.toString());
         assertTrue(Files.isRegularFile(out));
         CliRun bad = CliRun.of("stabilize", pan().toString(), "-o", tmp.resolve("p.aedat").toString(), "--model", "rotaton");
         assertEquals(ExitCodes.USAGE, bad.exitCode(), bad.toString());
+    }
+
+    @Test
+    void offArrayIsNoOptionSinceNoFileCanHoldEventsOffTheArray() throws Exception {
+        CliRun r = CliRun.of("stabilize", pan().toString(), "-o", tmp.resolve("q.aedat").toString(), "--off-array", "flag");
+        assertEquals(ExitCodes.USAGE, r.exitCode(), r.toString());
+        assertTrue(r.toString().contains("--off-array"), r.toString());
+        assertFalse(Files.exists(tmp.resolve("q.aedat")), "nothing written on a usage error");
     }
 
     @Test

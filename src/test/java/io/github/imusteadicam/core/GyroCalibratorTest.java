@@ -49,8 +49,8 @@ class GyroCalibratorTest {
 
     @Test
     void stabilizerCalibrationRemovesTheBiasFromTheIntegration() {
-        StabilizerConfig cfg = new StabilizerConfig(SensorPreset.DAVIS240.withLens(6)).setHighPassOff()
-                .setResetLimitDeg(Double.POSITIVE_INFINITY);
+        StabilizerConfig cfg = new StabilizerConfig(SensorPreset.DAVIS240.withLens(6)).withHighPassOff()
+                .withResetLimitDeg(Double.POSITIVE_INFINITY);
         Stabilizer st = new Stabilizer(cfg);
         Random rnd = new Random(2);
         st.startCalibration(500);

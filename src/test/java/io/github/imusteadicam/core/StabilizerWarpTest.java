@@ -9,7 +9,7 @@ import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.EventTiming;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.Rounding;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.util.Random;
@@ -22,7 +22,7 @@ class StabilizerWarpTest {
         new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0)};
 
     private static StabilizerConfig exact() {
-        return new StabilizerConfig(CAM).setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY);
+        return new StabilizerConfig(CAM).withHighPassOff().withResetLimitDeg(Double.POSITIVE_INFINITY);
     }
 
     /** Feeds a constant camera-frame rate (deg/s) at 1 kHz from 0 to durationUs inclusive. */
@@ -66,7 +66,7 @@ class StabilizerWarpTest {
 
     @Test
     void paperModelTranslatesByKTimesTheAngle() {
-        Stabilizer st = new Stabilizer(exact().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS));
+        Stabilizer st = new Stabilizer(exact().withWarpModel(WarpModel.PAPER).withIntegration(IntegrationMethod.PER_AXIS));
         constantRate(st, -8, 0, 0, 500_000); // tilt DOWN 4 deg: the image moved up, stabilization moves it down
         float[] p = subPixel(st, 500_000, 30, 40);
         double k = CAM.paperGainYPxPerRad();
@@ -89,7 +89,7 @@ class StabilizerWarpTest {
 
     @Test
     void eachEventUsesTheOrientationAtItsOwnTimestamp() {
-        Stabilizer st = new Stabilizer(exact().setWarpModel(WarpModel.PAPER));
+        Stabilizer st = new Stabilizer(exact().withWarpModel(WarpModel.PAPER));
         constantRate(st, 0, 100, 0, 10_000); // 0.1 deg per ms
         double k = CAM.paperGainXPxPerRad();
         for (long t : new long[] {2000, 2250, 2500, 2999, 7777}) {
@@ -97,14 +97,14 @@ class StabilizerWarpTest {
             assertEquals(50 + k * Math.toRadians(0.1 * t / 1000.0), p[0], 1e-3, "t=" + t);
         }
         // The jAER Steadicam timing warps every event with the newest sample instead.
-        Stabilizer latest = new Stabilizer(exact().setWarpModel(WarpModel.PAPER).setTiming(EventTiming.LATEST_SAMPLE));
+        Stabilizer latest = new Stabilizer(exact().withWarpModel(WarpModel.PAPER).withTiming(EventTiming.LATEST_SAMPLE));
         constantRate(latest, 0, 100, 0, 10_000);
         assertEquals(50 + k * Math.toRadians(1.0), subPixel(latest, 2000, 50, 50)[0], 1e-3);
     }
 
     @Test
     void imuDelayShiftsTheTrackEarlier() {
-        Stabilizer st = new Stabilizer(exact().setWarpModel(WarpModel.PAPER).setImuDelayUs(1900));
+        Stabilizer st = new Stabilizer(exact().withWarpModel(WarpModel.PAPER).withImuDelayUs(1900));
         constantRate(st, 0, 100, 0, 10_000);
         double k = CAM.paperGainXPxPerRad();
         // The sample stamped 5000 us describes 3100 us.
@@ -113,7 +113,7 @@ class StabilizerWarpTest {
 
     @Test
     void eventsAfterTheNewestSampleAreExtrapolatedThenHeld() {
-        Stabilizer st = new Stabilizer(exact().setWarpModel(WarpModel.PAPER).setMaxExtrapolationUs(3000));
+        Stabilizer st = new Stabilizer(exact().withWarpModel(WarpModel.PAPER).withMaxExtrapolationUs(3000));
         constantRate(st, 0, 100, 0, 10_000);
         double k = CAM.paperGainXPxPerRad();
         assertEquals(50 + k * Math.toRadians(1.2), subPixel(st, 12_000, 50, 50)[0], 1e-3);
@@ -122,7 +122,7 @@ class StabilizerWarpTest {
         b.add(9_000, 50, 50, true);
         b.add(11_000, 50, 50, true);
         b.add(40_000, 50, 50, false);
-        st.warpInPlace(b);
+        st.warpInPlace(b, OutputMode.DROP);
         assertEquals(1, st.stats().interpolated);
         assertEquals(1, st.stats().extrapolated);
         assertEquals(1, st.stats().held);
@@ -130,8 +130,8 @@ class StabilizerWarpTest {
 
     @Test
     void eventsBeforeTheResetUseTheTransformBeforeTheReset() {
-        Stabilizer st = new Stabilizer(new StabilizerConfig(CAM).setHighPassOff().setResetLimitDeg(5.03)
-                .setWarpModel(WarpModel.PAPER));
+        Stabilizer st = new Stabilizer(new StabilizerConfig(CAM).withHighPassOff().withResetLimitDeg(5.03)
+                .withWarpModel(WarpModel.PAPER));
         constantRate(st, 0, 100, 0, 60_000); // beyond 5.03 deg at 51 ms: the reset fires there
         assertEquals(1, st.stats().resets);
         double k = CAM.paperGainXPxPerRad();
@@ -143,7 +143,7 @@ class StabilizerWarpTest {
     void roundingToNearestHasNoMeanBiasTruncationHasHalfAPixel() {
         Random rnd = new Random(5);
         for (Rounding rounding : Rounding.values()) {
-            Stabilizer st = new Stabilizer(exact().setRounding(rounding).setOffArrayPolicy(OffArrayPolicy.FLAG));
+            Stabilizer st = new Stabilizer(exact().withRounding(rounding));
             constantRate(st, 3.3, -7.1, 1.7, 1_000_000);
             int n = 200_000;
             EventBatch b = new EventBatch(n);
@@ -153,7 +153,7 @@ class StabilizerWarpTest {
             float[] sx = new float[n];
             float[] sy = new float[n];
             st.warpSubPixel(b, sx, sy);
-            st.warpInPlace(b);
+            st.warpInPlace(b, OutputMode.FLAG);
             double biasX = 0;
             double biasY = 0;
             for (int i = 0; i < n; i++) {
@@ -177,8 +177,8 @@ class StabilizerWarpTest {
         for (LensDistortion lens : LENSES) {
         for (WarpModel model : WarpModel.values()) {
             for (double maxErr : new double[] {0.01, 0.05, 0.2}) {
-                Stabilizer st = new Stabilizer(exact().setWarpModel(model).setMaxTimingErrorPx(maxErr)
-                        .setOffArrayPolicy(OffArrayPolicy.FLAG).setLensDistortion(lens));
+                Stabilizer st = new Stabilizer(exact().withWarpModel(model).withMaxTimingErrorPx(maxErr)
+                        .withLensDistortion(lens));
                 // A fast shake: 200 deg/s pan at 7 Hz, tilt and roll.
                 for (long t = 0; t <= 200_000; t += 1000) {
                     double s = Math.sin(2 * Math.PI * 7 * t * 1e-6);
@@ -193,7 +193,7 @@ class StabilizerWarpTest {
                 float[] sx = new float[n];
                 float[] sy = new float[n];
                 st.warpSubPixel(b, sx, sy);
-                st.warpInPlace(b);
+                st.warpInPlace(b, OutputMode.FLAG);
                 int differ = 0;
                 for (int i = 0; i < n; i++) {
                     if (Float.isNaN(sx[i])) {
@@ -229,8 +229,8 @@ class StabilizerWarpTest {
                     if (rounding == Rounding.TRUNCATE && !lens.isNone()) {
                         continue; // truncation is pinhole only
                     }
-                    StabilizerConfig cfg = exact().setWarpModel(model).setRounding(rounding).setTiming(timing)
-                            .setOffArrayPolicy(OffArrayPolicy.FLAG).setLensDistortion(lens);
+                    StabilizerConfig cfg = exact().withWarpModel(model).withRounding(rounding).withTiming(timing)
+                            .withLensDistortion(lens);
                     Stabilizer batchSt = shaken(cfg);
                     Stabilizer eventSt = shaken(cfg);
                     Random rnd = new Random(3);
@@ -243,7 +243,7 @@ class StabilizerWarpTest {
                     }
                     int[] x0 = b.xPx.clone();
                     int[] y0 = b.yPx.clone();
-                    batchSt.warpInPlace(b);
+                    batchSt.warpInPlace(b, OutputMode.FLAG);
                     int off = 0;
                     ConstantWarp w = null;
                     int pieceN = 0;
@@ -251,7 +251,7 @@ class StabilizerWarpTest {
                     for (int i = 0; i < n; i++) {
                         long t = b.timestampUs[i];
                         if (w == null || t < w.startUs() || t >= w.endUs()) {
-                            eventSt.countWarped(pieceN, pieceOff);
+                            eventSt.countWarped(pieceN, pieceOff, OutputMode.FLAG);
                             pieceN = 0;
                             pieceOff = 0;
                             w = eventSt.selectPiece(t);
@@ -270,7 +270,7 @@ class StabilizerWarpTest {
                             assertEquals(b.yPx[i], ConstantWarp.yOf(p), what);
                         }
                     }
-                    eventSt.countWarped(pieceN, pieceOff);
+                    eventSt.countWarped(pieceN, pieceOff, OutputMode.FLAG);
                     assertTrue(off > 0, "the shake moves some events off the array");
                     StabilizerStats a = batchSt.stats();
                     StabilizerStats e = eventSt.stats();
@@ -284,7 +284,7 @@ class StabilizerWarpTest {
     @Test
     void coordinatesOnlyWarpGivesTheFlaggedWarpsPixelsAndCountsAndLeavesTheFlags() {
         for (WarpModel model : WarpModel.values()) {
-            StabilizerConfig cfg = exact().setWarpModel(model).setOffArrayPolicy(OffArrayPolicy.FLAG);
+            StabilizerConfig cfg = exact().withWarpModel(model);
             Stabilizer flagged = shaken(cfg);
             Stabilizer plain = shaken(cfg);
             Random rnd = new Random(5);
@@ -302,8 +302,9 @@ class StabilizerWarpTest {
                 b.flags[i] = 2;
             }
             byte[] before = b.flags.clone();
-            int kept = flagged.warpInPlace(a);
-            int off = plain.warpCoordinatesInPlace(b);
+            int kept = flagged.warpInPlace(a, OutputMode.FLAG);
+            assertEquals(n, plain.warpInPlace(b, OutputMode.COUNT_ONLY), "COUNT_ONLY keeps every event");
+            long off = plain.stats().offArray;
             assertEquals(n, kept);
             assertEquals(flagged.stats().offArray, off, model.toString());
             assertTrue(off > 0, "the shake moves some events off the array");
@@ -316,19 +317,24 @@ class StabilizerWarpTest {
 
     @Test
     void offArrayEventsAreDroppedOrFlaggedAndCounted() {
-        for (OffArrayPolicy policy : OffArrayPolicy.values()) {
-            Stabilizer st = new Stabilizer(exact().setOffArrayPolicy(policy));
+        for (OutputMode policy : OutputMode.values()) {
+            Stabilizer st = new Stabilizer(exact());
             constantRate(st, 0, 20, 0, 500_000); // 10 deg pan: +57 px
             EventBatch b = new EventBatch(3);
             b.add(500_000, 10, 90, true);   // -> ~67: inside
             b.add(500_000, 230, 90, false); // -> ~290: off the 240 px array
             b.add(500_000, 100, 90, true);
-            int kept = st.warpInPlace(b);
+            int kept = st.warpInPlace(b, policy);
             assertEquals(1, st.stats().offArray);
-            if (policy == OffArrayPolicy.DROP) {
+            if (policy == OutputMode.DROP) {
                 assertEquals(2, kept);
                 assertEquals(0, b.flags[0] | b.flags[1]);
                 assertEquals(1, b.polarity[1], "the third event moved up");
+            } else if (policy == OutputMode.COUNT_ONLY) {
+                assertEquals(3, kept);
+                assertEquals(0, b.flags[0] | b.flags[1] | b.flags[2], "COUNT_ONLY leaves the flags");
+                assertTrue(b.xPx[1] >= 240);
+                assertEquals(3, st.stats().eventsOut);
             } else {
                 assertEquals(3, kept);
                 assertEquals(EventBatch.FLAG_OFF_ARRAY, b.flags[1]);
@@ -350,7 +356,7 @@ class StabilizerWarpTest {
 
     @Test
     void gapsLongerThanTheLimitAreNotIntegratedShorterOnesAre() {
-        Stabilizer st = new Stabilizer(exact().setMaxImuGapUs(100_000));
+        Stabilizer st = new Stabilizer(exact().withMaxImuGapUs(100_000));
         st.addImuSample(0, 0, 10, 0);
         st.addImuSample(80_000, 0, 10, 0);   // 80 ms gap: integrated (0.8 deg)
         st.addImuSample(300_000, 0, 10, 0);  // 220 ms gap: unknown motion, not integrated
@@ -366,7 +372,7 @@ class StabilizerWarpTest {
         EventBatch b = new EventBatch(2);
         b.add(10, 3, 4, true);
         b.add(20, 239, 179, false);
-        assertEquals(2, st.warpInPlace(b));
+        assertEquals(2, st.warpInPlace(b, OutputMode.DROP));
         assertEquals(3, b.xPx[0]);
         assertEquals(179, b.yPx[1]);
         assertEquals(2, st.stats().beforeImu);
@@ -380,7 +386,7 @@ class StabilizerWarpTest {
         EventBatch in = new EventBatch(1);
         in.add(250_000, 100, 90, true);
         EventBatch out = new EventBatch(0);
-        st.warp(in, out);
+        st.warp(in, out, OutputMode.DROP);
         assertEquals(100, in.xPx[0]);
         assertEquals(1, out.size);
         assertEquals(100 + Math.round(CAM.fxPx() * Math.tan(Math.toRadians(5))), out.xPx[0], 1);

@@ -50,7 +50,7 @@ class AxisConventionOnRealDataTest {
         int w = d.info().widthPx();
         int h = d.info().heightPx();
         Stabilizer st = new Stabilizer(new StabilizerConfig(new CameraGeometry(w, h, focalPx, focalPx, (w - 1) / 2.0, (h - 1) / 2.0))
-                .setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY).setAxisMapping(axes));
+                .withHighPassOff().withResetLimitDeg(Double.POSITIVE_INFINITY).withAxisMapping(axes));
         st.addImu(d.imu());
         float[] x = new float[d.events().size];
         float[] y = new float[d.events().size];

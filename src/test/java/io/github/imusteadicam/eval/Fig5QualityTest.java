@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
 import io.github.imusteadicam.core.warp.EventTiming;
@@ -26,13 +27,13 @@ class Fig5QualityTest {
     @BeforeAll
     static void simulate() {
         rec = SimulationPresets.paperFig5Shake(7, 600_000).collect();
-        calibration = SimulatedEvaluation.calibrateWhileStill(rec, 1000);
+        calibration = SimulatedEvaluation.calibrateWhileStill(rec, AxisMapping.IDENTITY, 1000);
     }
 
     static StabilizerConfig exact() {
         double[] b = calibration.biasDegPerS();
         return new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera()))
-                .setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY).setBiasDegPerS(b[0], b[1], b[2]);
+                .withHighPassOff().withResetLimitDeg(Double.POSITIVE_INFINITY).withBiasDegPerS(b[0], b[1], b[2]);
     }
 
     static SimulatedEvaluation.Result run(String label, StabilizerConfig cfg) {
@@ -53,7 +54,7 @@ class Fig5QualityTest {
     void rotationModelWithPerEventTimingMeetsTheResidualTargetAndPaperModelIsReportedBeside() {
         SimulatedEvaluation.Result rot = run("ROTATION + QUATERNION + per-event interpolation, calibrated", exact());
         SimulatedEvaluation.Result paper = run("PAPER + PER_AXIS + per-event interpolation, calibrated",
-                exact().setWarpModel(WarpModel.PAPER).setIntegration(IntegrationMethod.PER_AXIS));
+                exact().withWarpModel(WarpModel.PAPER).withIntegration(IntegrationMethod.PER_AXIS));
         ResidualStats r = rot.quality().residual();
         assertTrue(r.medianPx() <= 0.5, "median " + r);
         assertTrue(r.p95Px() <= 1.5, "p95 " + r);
@@ -69,7 +70,7 @@ class Fig5QualityTest {
     void perEventTimingBeatsTheNewestSampleOfTheSlice() {
         SimulatedEvaluation.Result perEvent = run("per-event interpolation", exact());
         SimulatedEvaluation.Result latest = run("newest IMU sample per 10 ms slice (jAER Steadicam timing)",
-                exact().setTiming(EventTiming.LATEST_SAMPLE));
+                exact().withTiming(EventTiming.LATEST_SAMPLE));
         assertTrue(latest.quality().residual().medianPx() > 3 * perEvent.quality().residual().medianPx(),
                 latest.quality().residual().toString());
         assertTrue(latest.quality().gaussianGain() < perEvent.quality().gaussianGain());
@@ -78,7 +79,7 @@ class Fig5QualityTest {
     @Test
     void roundingHasNoMeanBiasTruncationHasHalfAPixel() {
         ResidualStats nearest = run("nearest", exact()).quality().residual();
-        ResidualStats trunc = run("truncate", exact().setRounding(Rounding.TRUNCATE)).quality().residual();
+        ResidualStats trunc = run("truncate", exact().withRounding(Rounding.TRUNCATE)).quality().residual();
         assertEquals(0, nearest.biasXPx(), 0.05);
         assertEquals(0, nearest.biasYPx(), 0.05);
         assertEquals(-0.5, trunc.biasXPx(), 0.1);
@@ -87,7 +88,7 @@ class Fig5QualityTest {
 
     @Test
     void withoutCalibrationTheBiasDriftsTheOutput() {
-        ResidualStats uncal = run("uncalibrated", exact().setBiasDegPerS(0, 0, 0)).quality().residual();
+        ResidualStats uncal = run("uncalibrated", exact().withBiasDegPerS(0, 0, 0)).quality().residual();
         // 2 deg/s over 0.6 s is up to 1.2 deg: about 7 px at the end, several px on average.
         assertTrue(uncal.medianPx() > 1.5, uncal.toString());
     }
@@ -95,7 +96,7 @@ class Fig5QualityTest {
     @Test
     void highPassOnAndOffAreBothReported() {
         SimulatedEvaluation.Result off = run("high-pass off", exact());
-        SimulatedEvaluation.Result on = run("high-pass tau 1 s", exact().setTauPanTiltMs(1000).setTauRollMs(1000));
+        SimulatedEvaluation.Result on = run("high-pass tau 1 s", exact().withTauPanTiltMs(1000).withTauRollMs(1000));
         // A 7 Hz shake is far above 1/(2 pi tau) = 0.16 Hz: the image is as sharp with the relaxation as
         // without. The residual against the start orientation grows instead (reported above): the
         // high-pass moves the reference towards the mean orientation, by design.

@@ -40,8 +40,8 @@ class LensDistortionQualityTest {
     /** Mean residual (px, sub-pixel output against the truth) of the events near the four corners. */
     private static double cornerResidualPx(LensDistortion lens) {
         CameraModel m = rec.camera();
-        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(m)).setHighPassOff()
-                .setResetLimitDeg(Double.POSITIVE_INFINITY).setLensDistortion(lens);
+        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(m)).withHighPassOff()
+                .withResetLimitDeg(Double.POSITIVE_INFINITY).withLensDistortion(lens);
         Stabilizer st = new Stabilizer(cfg);
         ImuBatch imu = rec.imu;
         st.addImu(imu);

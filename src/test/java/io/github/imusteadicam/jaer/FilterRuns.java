@@ -3,6 +3,7 @@ package io.github.imusteadicam.jaer;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.warp.OutputMode;
 import java.util.ArrayList;
 import java.util.List;
 import net.sf.jaer.chip.AEChip;
@@ -104,7 +105,7 @@ final class FilterRuns {
             for (int i = 0; i < s.events.size; i++) {
                 b.addFrom(s.events, i);
             }
-            core.warpInPlace(b);
+            core.warpInPlace(b, OutputMode.FLAG);
             for (int i = 0; i < b.size; i++) {
                 boolean off = b.flags[i] != 0;
                 int x = off ? s.events.xPx[i] : b.xPx[i];

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import eu.seebetter.ini.chips.davis.imu.IMUSample;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import java.beans.PropertyChangeEvent;
 import java.io.PrintWriter;
@@ -259,7 +259,7 @@ class ImuSteadicamHostileInputTest {
                 case 8 -> f.setIntegration(rnd.nextBoolean() ? null
                         : IntegrationMethod.values()[rnd.nextInt(IntegrationMethod.values().length)]);
                 case 9 -> f.setOffArrayPolicy(rnd.nextBoolean() ? null
-                        : OffArrayPolicy.values()[rnd.nextInt(OffArrayPolicy.values().length)]);
+                        : OutputMode.values()[rnd.nextInt(OutputMode.values().length)]);
                 case 10 -> f.setLateEvents(rnd.nextBoolean() ? null
                         : LateEventPolicy.values()[rnd.nextInt(LateEventPolicy.values().length)]);
                 default -> f.setAxisPreset(rnd.nextBoolean() ? null : AxisPreset.values()[rnd.nextInt(AxisPreset.values().length)]);

@@ -175,8 +175,8 @@ class ImuSteadicamPanelTest {
         assertTrue(cleared.keySet().containsAll(Set.of("warpModel", "lensFocalLengthMm", "showOverlayText")), cleared.keySet().toString());
         assertTrue(cleared.keySet().stream().noneMatch(k -> k.startsWith("gyroBias")), "the calibration is not a setting: " + cleared.keySet());
         SteadicamSettings d = new SteadicamSettings();
-        assertEquals(d.warpModel, f.getWarpModel(), "the running filter is on the default too (jAER's panel cannot set enums)");
-        assertEquals(d.lensFocalLengthMm, f.getLensFocalLengthMm());
+        assertEquals(d.warpModel(), f.getWarpModel(), "the running filter is on the default too (jAER's panel cannot set enums)");
+        assertEquals(d.lensFocalLengthMm(), f.getLensFocalLengthMm());
         assertTrue(f.isShowOverlayText());
         assertTrue(fired.containsAll(Set.of("warpModel", "lensFocalLengthMm", "showOverlayText")), "the panel is told: " + fired);
         assertEquals(null, f.getPrefs().get(header + "warpModel", null));

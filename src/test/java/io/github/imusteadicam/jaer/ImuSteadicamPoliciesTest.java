@@ -9,7 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.jogamp.opengl.GLAutoDrawable;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.jaer.FilterRuns.Order;
 import io.github.imusteadicam.jaer.FilterRuns.Out;
 import io.github.imusteadicam.jaer.FilterRuns.Result;
@@ -57,7 +57,7 @@ class ImuSteadicamPoliciesTest {
         return new SimJaerPackets(ev, imu, heightPx, 10_000, 0);
     }
 
-    static ImuSteadicam filter(OffArrayPolicy p) {
+    static ImuSteadicam filter(OutputMode p) {
         ImuSteadicam f = SteadicamTestChips.freshFilter(chip);
         f.setTauPanTiltMs(0);
         f.setResetLimitDeg(1000);
@@ -72,13 +72,13 @@ class ImuSteadicamPoliciesTest {
         for (SimJaerPackets.Slice s : sp.slices) {
             n += s.events.size;
         }
-        ImuSteadicam flagTyped = filter(OffArrayPolicy.FLAG);
+        ImuSteadicam flagTyped = filter(OutputMode.FLAG);
         Result ft = FilterRuns.runFilter(flagTyped, chip, sp, Order.IMU_FIRST, 1);
-        ImuSteadicam dropTyped = filter(OffArrayPolicy.DROP);
+        ImuSteadicam dropTyped = filter(OutputMode.DROP);
         Result dt = FilterRuns.runFilter(dropTyped, chip, sp, Order.IMU_FIRST, 1);
-        ImuSteadicam flagLegacy = filter(OffArrayPolicy.FLAG);
+        ImuSteadicam flagLegacy = filter(OutputMode.FLAG);
         Result fl = FilterRuns.runFilter(flagLegacy, chip, sp, Order.LEGACY, 1);
-        ImuSteadicam dropLegacy = filter(OffArrayPolicy.DROP);
+        ImuSteadicam dropLegacy = filter(OutputMode.DROP);
         Result dl = FilterRuns.runFilter(dropLegacy, chip, sp, Order.LEGACY, 1);
 
         assertEquals(n, ft.events.size(), "FLAG keeps every event in the packet");
@@ -101,10 +101,10 @@ class ImuSteadicamPoliciesTest {
     @Test
     void bufferedFlagAndDropAlsoAgree() {
         SimJaerPackets sp = panningPackets(240, 180, 100_000, true);
-        ImuSteadicam flag = filter(OffArrayPolicy.FLAG);
+        ImuSteadicam flag = filter(OutputMode.FLAG);
         flag.setLateEvents(LateEventPolicy.BUFFER);
         Result f = FilterRuns.runFilter(flag, chip, sp, Order.IMU_AFTER, 1);
-        ImuSteadicam drop = filter(OffArrayPolicy.DROP);
+        ImuSteadicam drop = filter(OutputMode.DROP);
         drop.setLateEvents(LateEventPolicy.BUFFER);
         Result d = FilterRuns.runFilter(drop, chip, sp, Order.IMU_AFTER, 1);
         assertTrue(f.flagged > 0);
@@ -161,7 +161,7 @@ class ImuSteadicamPoliciesTest {
 
     @Test
     void annotateSurvivesAMissingDrawableOrContext() {
-        ImuSteadicam f = filter(OffArrayPolicy.FLAG);
+        ImuSteadicam f = filter(OutputMode.FLAG);
         f.setFilterEnabled(true);
         assertDoesNotThrow(() -> f.annotate(null));
         GLAutoDrawable noGl = (GLAutoDrawable) Proxy.newProxyInstance(getClass().getClassLoader(),
@@ -173,7 +173,7 @@ class ImuSteadicamPoliciesTest {
 
     @Test
     void theOverlayIsTheArrayOutlineThroughTheCurrentTransformInYUpPixels() {
-        ImuSteadicam f = filter(OffArrayPolicy.FLAG);
+        ImuSteadicam f = filter(OutputMode.FLAG);
         OverlaySnapshot before = f.snapshot();
         assertFalse(before.stabilizing());
         FilterRuns.runFilter(f, chip, panningPackets(240, 180, 50_000, true), Order.IMU_FIRST, 1);

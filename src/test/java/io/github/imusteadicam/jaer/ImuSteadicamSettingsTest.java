@@ -7,10 +7,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.GyroCalibration;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import io.github.imusteadicam.jaer.FilterRuns.Order;
 import io.github.imusteadicam.sim.CameraModel;
+import io.github.imusteadicam.sim.PanMotion;
 import io.github.imusteadicam.sim.ShakeMotion;
 import io.github.imusteadicam.sim.SimulatedRecording;
 import io.github.imusteadicam.sim.SimulationPresets;
@@ -53,7 +54,7 @@ class ImuSteadicamSettingsTest {
         f.setIntegration(IntegrationMethod.PER_AXIS);
         f.setImuTimeOffsetMs(1.9f);
         f.setAxisPreset(AxisPreset.DAVIS_RAW);
-        f.setOffArrayPolicy(OffArrayPolicy.DROP);
+        f.setOffArrayPolicy(OutputMode.DROP);
         f.setLateEvents(LateEventPolicy.BUFFER);
         f.setBufferLimitMs(40);
         f.setCalibrationSamples(333);
@@ -66,7 +67,7 @@ class ImuSteadicamSettingsTest {
         assertEquals(IntegrationMethod.PER_AXIS, g.getIntegration());
         assertEquals(1.9f, g.getImuTimeOffsetMs());
         assertEquals(AxisPreset.DAVIS_RAW, g.getAxisPreset());
-        assertEquals(OffArrayPolicy.DROP, g.getOffArrayPolicy());
+        assertEquals(OutputMode.DROP, g.getOffArrayPolicy());
         assertEquals(LateEventPolicy.BUFFER, g.getLateEvents());
         assertEquals(40, g.getBufferLimitMs());
         assertEquals(333, g.getCalibrationSamples());
@@ -122,12 +123,22 @@ class ImuSteadicamSettingsTest {
                 SimulationPresets.paperFig5Scene(cam), StaticMotion.INSTANCE).collect();
     }
 
+    /** Ticks the filter with empty packets until the background verdict of Calibrate Gyro is in. */
+    static void awaitVerdict(ImuSteadicam f) throws InterruptedException {
+        long deadline = System.nanoTime() + 60_000_000_000L; // a bound on a hang, not a speed check
+        while (f.calibrationText().startsWith("calibrating gyro") && System.nanoTime() < deadline) {
+            Thread.sleep(20);
+            f.filterPacket(new net.sf.jaer.event.EventPacket<>(net.sf.jaer.event.PolarityEvent.class));
+        }
+    }
+
     @Test
-    void calibrationIsAcceptedWhenStillStoredAndKeptByTheNextFilter() {
+    void calibrationIsAcceptedWhenStillStoredAndKeptByTheNextFilter() throws Exception {
         ImuSteadicam f = SteadicamTestChips.freshFilter(chip);
         f.setCalibrationSamples(500);
         f.doCalibrateGyro();
         FilterRuns.runFilter(f, chip, new SimJaerPackets(still(800_000), 180, 10_000, 0), Order.IMU_FIRST, 1);
+        awaitVerdict(f);
         GyroCalibration c = f.engine().stabilizer().lastCalibration();
         assertTrue(c.accepted(), c.message());
         float[] b = f.getGyroBiasDegPerS();
@@ -146,7 +157,7 @@ class ImuSteadicamSettingsTest {
     }
 
     @Test
-    void calibrationIsRefusedWhenTheCameraMoves() {
+    void calibrationIsRefusedWhenTheCameraMoves() throws Exception {
         ImuSteadicam f = SteadicamTestChips.freshFilter(chip);
         f.setCalibrationSamples(200);
         f.doCalibrateGyro();
@@ -154,11 +165,34 @@ class ImuSteadicamSettingsTest {
         SimulatedRecording shake = new SyntheticDavis(SimulationPresets.config(cam, 5, 300_000).build(),
                 SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5()).collect();
         FilterRuns.runFilter(f, chip, new SimJaerPackets(shake, 180, 10_000, 0), Order.IMU_FIRST, 1);
+        awaitVerdict(f);
         GyroCalibration c = f.engine().stabilizer().lastCalibration();
         assertFalse(c.accepted());
         assertTrue(c.message().startsWith("calibration refused"), c.message());
         assertEquals(c.message(), f.snapshot().lines()[1]);
         assertEquals(0f, f.getGyroBiasDegPerS()[0]);
         assertEquals(0.0, f.engine().stabilizer().biasDegPerS()[0]);
+    }
+
+    /**
+     * A slow smooth pan (3 deg/s, as translBoxes starts) looks still to the gyro alone (its spread is the
+     * noise); the events show the turn, so Calibrate Gyro refuses it and keeps the bias in force.
+     */
+    @Test
+    void aSlowSmoothPanIsRefusedByTheEventsAndTheBiasStays() throws Exception {
+        ImuSteadicam f = SteadicamTestChips.freshFilter(chip);
+        f.setCalibrationSamples(1000);
+        f.doCalibrateGyro();
+        CameraModel cam = CameraModel.davis240();
+        SimulatedRecording pan = new SyntheticDavis(SimulationPresets.config(cam, 13, 1_200_000).build(),
+                SimulationPresets.paperFig5Scene(cam), PanMotion.constantRate(3)).collect();
+        FilterRuns.runFilter(f, chip, new SimJaerPackets(pan, 180, 10_000, 0), Order.IMU_FIRST, 1);
+        awaitVerdict(f);
+        GyroCalibration c = f.engine().stabilizer().lastCalibration();
+        assertFalse(c.accepted(), c.message());
+        assertTrue(c.message().startsWith("calibration refused") && c.message().contains("events"), c.message());
+        assertEquals(c.message(), f.snapshot().lines()[1], "the annotation shows the refusal with its reason");
+        assertEquals(0f, f.getGyroBiasDegPerS()[1]);
+        assertEquals(0.0, f.engine().stabilizer().biasDegPerS()[1]);
     }
 }

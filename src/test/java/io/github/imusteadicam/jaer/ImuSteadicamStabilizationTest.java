@@ -60,11 +60,8 @@ class ImuSteadicamStabilizationTest {
     }
 
     static StabilizerConfig exactConfig() {
-        SteadicamSettings s = new SteadicamSettings();
-        s.tauPanTiltMs = 0;
-        s.tauRollMs = 0;
-        s.resetLimitDeg = 1000;
-        s.lensFocalLengthMm = 6;
+        SteadicamSettings s = new SteadicamSettings().withTauPanTiltMs(0).withTauRollMs(0).withResetLimitDeg(1000)
+                .withLensFocalLengthMm(6);
         return s.toConfig(s.camera(240, 180, 18.5, 18.5), new double[3]);
     }
 

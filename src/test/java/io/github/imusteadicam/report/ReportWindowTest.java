@@ -27,8 +27,8 @@ class ReportWindowTest {
                 RatePulseAngle.single(0.5, 0.02, 0.2, Math.toRadians(rateDegPerS)), AngleProfile.ZERO);
         SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 3, 1_000_000).build(),
                 SimulationPresets.paperFig5Scene(cam), motion).collect();
-        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera())).setHighPassOff()
-                .setResetLimitDeg(Double.POSITIVE_INFINITY).setBiasDegPerS(2.0, 0, 0);
+        StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera())).withHighPassOff()
+                .withResetLimitDeg(Double.POSITIVE_INFINITY).withBiasDegPerS(2.0, 0, 0);
         try (SimulatedRecordingReader reader = new SimulatedRecordingReader(rec, "test")) {
             return ReportRecording.collect(reader, cfg, Long.MIN_VALUE / 4, Long.MAX_VALUE / 4, Integer.MAX_VALUE, true);
         }

@@ -22,8 +22,8 @@ public record CalibrationParameters(double biasXDegPerS, double biasYDegPerS, do
     /** A copy of {@code base} with these parameters in force. */
     public StabilizerConfig applyTo(StabilizerConfig base) {
         CameraGeometry cam = base.camera().withFocalLengths(focalPx, focalPx).withPrincipalPoint(cxPx, cyPx);
-        return base.copy().setCamera(cam).setBiasDegPerS(biasXDegPerS, biasYDegPerS, biasZDegPerS)
-                .setImuDelayUs(Math.round(imuDelayUs));
+        return base.withCamera(cam).withBiasDegPerS(biasXDegPerS, biasYDegPerS, biasZDegPerS)
+                .withImuDelayUs(Math.round(imuDelayUs));
     }
 
     /** Value number {@code i} in the order of {@link MotionCalibrator.Parameter}. */

@@ -103,19 +103,19 @@ public record CameraCalibration(Optional<String> cameraName, int widthPx, int he
         if (mismatch != null) {
             throw new IllegalArgumentException(mismatch);
         }
-        config.setCamera(geometry()).setLensDistortion(distortion);
+        StabilizerConfig c = config.withCamera(geometry()).withLensDistortion(distortion);
         if (imu.isPresent()) {
             ImuCalibration i = imu.get();
-            config.setAxisMapping(i.axisMappingFor(sourceAxes));
+            c = c.withAxisMapping(i.axisMappingFor(sourceAxes));
             if (i.hasGyroBias()) {
                 double[] b = i.gyroBiasDegPerS();
-                config.setBiasDegPerS(b[0], b[1], b[2]);
+                c = c.withBiasDegPerS(b[0], b[1], b[2]);
             }
             if (i.hasTimeOffset()) {
-                config.setImuDelayUs(i.imuTimeOffsetUs());
+                c = c.withImuDelayUs(i.imuTimeOffsetUs());
             }
         }
-        return config;
+        return c;
     }
 
     @Override

@@ -56,8 +56,8 @@ final class ContrastObjective {
         this.outX = new float[maxN];
         this.outY = new float[maxN];
         this.splat = new GaussianSplat(camera.widthPx(), camera.heightPx());
-        this.base = new StabilizerConfig(camera).setHighPassOff().setResetLimitDeg(Double.POSITIVE_INFINITY)
-                .setAxisMapping(AxisMapping.IDENTITY).setTrackCapacity(4 * maxImu + 64);
+        this.base = new StabilizerConfig(camera).withHighPassOff().withResetLimitDeg(Double.POSITIVE_INFINITY)
+                .withAxisMapping(AxisMapping.IDENTITY).withTrackCapacity(4 * maxImu + 64);
         this.stabilizer = new Stabilizer(base);
     }
 

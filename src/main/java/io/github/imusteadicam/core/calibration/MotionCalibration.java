@@ -40,7 +40,7 @@ public record MotionCalibration(boolean ok, String message, List<ParameterEstima
 
     /** {@code base} with the estimated parameters in force (base itself, copied, when not ok). */
     public StabilizerConfig applyTo(StabilizerConfig base) {
-        return ok ? estimated.applyTo(base) : base.copy();
+        return ok ? estimated.applyTo(base) : base;
     }
 
     /**

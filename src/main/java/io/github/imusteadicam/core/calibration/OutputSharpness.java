@@ -4,7 +4,7 @@ import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.sharpness.GaussianSplat;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import java.util.Locale;
 
 /**
@@ -85,8 +85,7 @@ public record OutputSharpness(long[] windowUs, double[] rawSg, double[] startSg,
 
     /** Stabilizes {@code events} in place (flags mark those off the array); returns the off-array fraction. */
     private static double stabilize(CalibrationRecording rec, StabilizerConfig config, EventBatch events) {
-        Stabilizer st = new Stabilizer(config.copy().setOffArrayPolicy(OffArrayPolicy.FLAG)
-                .setAxisMapping(io.github.imusteadicam.core.imu.AxisMapping.IDENTITY));
+        Stabilizer st = new Stabilizer(config.withAxisMapping(io.github.imusteadicam.core.imu.AxisMapping.IDENTITY));
         EventBatch chunk = new EventBatch(1 << 14);
         long lead = Math.max(0, config.imuDelayUs()) + 2000;
         int imu = 0;
@@ -103,7 +102,7 @@ public record OutputSharpness(long[] windowUs, double[] rawSg, double[] startSg,
             for (int k = i; k < j; k++) {
                 chunk.addFrom(events, k);
             }
-            st.warpInPlace(chunk);
+            st.warpInPlace(chunk, OutputMode.FLAG);
             for (int k = 0; k < chunk.size; k++) {
                 events.xPx[i + k] = chunk.xPx[k];
                 events.yPx[i + k] = chunk.yPx[k];

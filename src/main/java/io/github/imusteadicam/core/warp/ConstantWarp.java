@@ -122,7 +122,7 @@ public final class ConstantWarp {
     }
 
     private int pack(int u, int v) {
-        return EventWarper.offArray(u, v, wMax, hMax) != 0 ? OFF_ARRAY : (u << 16) | v;
+        return io.github.imusteadicam.core.camera.PixelArray.offArray(u, v, wMax, hMax) != 0 ? OFF_ARRAY : (u << 16) | v;
     }
 
     /** The x pixel of a packed result of {@link #map}. */

@@ -8,9 +8,7 @@ package io.github.imusteadicam.core.warp;
  * equally simple pass.
  *
  * <p>The kernels take the piece's coefficients as an array ({@link TransformSegment#c}), not the
- * piece: read through the piece object inside the kernel, the JIT compiled slower loops (JDK 25:
- * ROTATION 5.2 against 3.9 ns/event on fig5, side by side; on JDK 17 the 16.16 loop on its own
- * stayed scalar in a harness). docs/performance.md has the measurements.
+ * piece: read through the piece object, the JIT compiles slower loops (docs/performance.md).
  */
 public final class EventWarper {
     /**
@@ -80,8 +78,8 @@ public final class EventWarper {
     /**
      * Projective warp (full homography) with constant coefficients; as {@link #warpAffine}. Block by
      * block in two loops: the float arithmetic (with its division) into {@code scratchU/V}, then the
-     * casts to int. Each loop vectorizes where the fused one does not (measured 2-3x faster on JDK 17
-     * and 25). The scratch arrays hold {@link #PROJECTIVE_SCRATCH} floats and belong to the caller.
+     * casts to int. Each loop vectorizes where the fused one does not (docs/performance.md).
+     * The scratch arrays hold {@link #PROJECTIVE_SCRATCH} floats and belong to the caller.
      */
     public static void warpProjective(int[] xPx, int[] yPx, int from, int to, float[] c,
                                       int[] outXPx, int[] outYPx, float[] scratchU, float[] scratchV) {
@@ -102,38 +100,37 @@ public final class EventWarper {
         }
     }
 
-    /** 1 when pixel (uPx, vPx) lies off the array [0, wMaxPx] x [0, hMaxPx], else 0; branch-free. */
-    public static int offArray(int uPx, int vPx, int wMaxPx, int hMaxPx) {
-        return (uPx | vPx | (wMaxPx - uPx) | (hMaxPx - vPx)) >>> 31;
-    }
-
     /** Events per block of the bounds pass: blocks with no event off the array only get their flags cleared. */
     private static final int FLAG_BLOCK = 256;
 
     /**
-     * Sets the flags of [from, to) from the output coordinates and returns how many left the array
-     * ({@code flags} null: only counts them).
-     * Block by block: the count is a plain int reduction and the flag store a plain byte store, two
-     * loops that each vectorize (one loop doing both does not); off-array events come in bursts (the
-     * array's edges during a large swing), so most blocks need only the cheap count and a clear. The
-     * test is {@link #offArray} written out: calling it here measured 0.3 ns/event slower (JDK 25, fig5).
-     * The count loop is written out in both paths for the same reason: one private helper for both
-     * measured slower in 5 of 6 JVMs (JDK 25, PAPER fig5: 2.57-5.4 against 2.54-2.59 ns/event).
+     * Counts the events of [from, to) whose output coordinates lie off the array. The test is
+     * {@link io.github.imusteadicam.core.camera.PixelArray#offArray} written out, which keeps the loop a
+     * plain reduction the JIT vectorizes (docs/performance.md).
+     */
+    public static int countOffArray(int from, int to, int widthPx, int heightPx, int[] outXPx, int[] outYPx) {
+        final int wMax = widthPx - 1;
+        final int hMax = heightPx - 1;
+        int total = 0;
+        for (int i = from; i < to; i++) {
+            int ui = outXPx[i];
+            int vi = outYPx[i];
+            total += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
+        }
+        return total;
+    }
+
+    /**
+     * Sets the flags of [from, to) from the output coordinates and returns how many left the array.
+     * Block by block, a count then a store, two loops that each vectorize: off-array events come in
+     * bursts, so most blocks need only the count and a clear. The test is written out as in
+     * {@link #countOffArray}.
      */
     public static int flagOffArray(int from, int to, int widthPx, int heightPx,
                                    int[] outXPx, int[] outYPx, byte[] flags) {
         final int wMax = widthPx - 1;
         final int hMax = heightPx - 1;
         int total = 0;
-        if (flags == null) {
-            // count only (the caller tests the coordinates itself)
-            for (int i = from; i < to; i++) {
-                int ui = outXPx[i];
-                int vi = outYPx[i];
-                total += (ui | vi | (wMax - ui) | (hMax - vi)) >>> 31;
-            }
-            return total;
-        }
         for (int b = from; b < to; b += FLAG_BLOCK) {
             final int e = Math.min(to, b + FLAG_BLOCK);
             int off = 0;

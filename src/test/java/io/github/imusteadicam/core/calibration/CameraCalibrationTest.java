@@ -25,8 +25,8 @@ class CameraCalibrationTest {
     @Test
     void appliesIntrinsicsDistortionAndImuToAConfig() {
         StabilizerConfig c = new StabilizerConfig(CameraGeometry.fromLens(346, 260, 18.5, 4.5))
-                .setAxisMapping(AxisMapping.DV_AEDAT4);
-        fixtureLike().applyTo(c, AxisMapping.DV_AEDAT4);
+                .withAxisMapping(AxisMapping.DV_AEDAT4);
+        c = fixtureLike().applyTo(c, AxisMapping.DV_AEDAT4);
         assertEquals(243.1, c.camera().fxPx());
         assertEquals(243.4, c.camera().fyPx());
         assertEquals(173.2, c.camera().cxPx());

@@ -1,0 +1,23 @@
+package io.github.imusteadicam.jaer;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import io.github.imusteadicam.RecordWithers;
+import io.github.imusteadicam.core.kinematics.IntegrationMethod;
+import io.github.imusteadicam.core.warp.OutputMode;
+import io.github.imusteadicam.core.warp.WarpModel;
+import org.junit.jupiter.api.Test;
+
+/** No filter setting can be forgotten: each wither changes its own component only. */
+class SteadicamSettingsTest {
+    @Test
+    void eachWitherSetsItsOwnComponentAndKeepsEveryOther() throws Exception {
+        SteadicamSettings d = new SteadicamSettings();
+        SteadicamSettings other = d.withTauPanTiltMs(250).withTauRollMs(750).withResetLimitDeg(45)
+                .withLensFocalLengthMm(8).withWarpModel(WarpModel.PAPER).withIntegration(IntegrationMethod.PER_AXIS)
+                .withImuTimeOffsetMs(1.5f).withAxisPreset(AxisPreset.DAVIS_RAW).withOffArrayPolicy(OutputMode.DROP)
+                .withLateEvents(LateEventPolicy.BUFFER).withBufferLimitMs(40).withCalibrationSamples(200);
+        RecordWithers.check(SteadicamSettings.class, d, other);
+        assertEquals(OutputMode.FLAG, d.offArrayPolicy(), "the filter's default keeps events off the array, flagged");
+    }
+}
