@@ -351,7 +351,8 @@ final class PacketStabilizer {
             if (near) {
                 clock.advanceTo(lastRaw, lastUs);
             }
-            st.countWarped(pieceN, pieceOff, offArrayPolicy);
+            // counted in the core as flagged, as the buffered path warps them; DROP is the packet's, below
+            st.countWarped(pieceN, pieceOff, OutputMode.FLAG);
             n += pieceN;
             off += pieceOff;
         }
