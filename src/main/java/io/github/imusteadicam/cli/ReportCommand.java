@@ -71,7 +71,9 @@ public final class ReportCommand implements Callable<Integer> {
         }
         PrintWriter out = spec.commandLine().getOut();
         if (segment != null) {
-            out.println(FileStabilization.calibrateFrom(input, config, segment));
+            FileStabilization.SegmentBias bias = FileStabilization.calibrateFrom(input, config, segment);
+            config = bias.config();
+            out.println(bias.note());
         }
         if (stabilizer.mode().biasFromGravity() && sources.bias() == io.github.imusteadicam.core.camera.ParameterSource.DEFAULT) {
             // the same first step as stabilize's for this mode, so that the report shows what stabilize writes
@@ -80,7 +82,7 @@ public final class ReportCommand implements Callable<Integer> {
             out.println("  note    " + g.message() + (g.ok() ? "" : "; the bias stays as it was"));
             if (g.ok()) {
                 double[] b = g.biasDegPerS();
-                config.setBiasDegPerS(b[0], b[1], b[2]);
+                config = config.withBiasDegPerS(b[0], b[1], b[2]);
                 sources = sources.with(io.github.imusteadicam.core.camera.CameraProvenance.Parameter.GYRO_BIAS,
                         io.github.imusteadicam.core.camera.ParameterSource.ESTIMATED, "across gravity, from the accelerometer");
             }
@@ -93,7 +95,7 @@ public final class ReportCommand implements Callable<Integer> {
         if (rec.stats.imuUsed == 0) {
             throw new StabilizationRefusedException(input + ": the recording holds no IMU samples, so there is nothing to report");
         }
-        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name(), sources.toMap(config)), dir,
+        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(ReportRecording.OUTPUT_MODE.name(), sources.toMap(config)), dir,
                 input.getFileName().toString());
         out.print(describe(res, rec, dir));
         out.println("  camera  " + sources.describe(config, pitch));

@@ -24,7 +24,7 @@ class GravityBiasRealDataTest {
     static StabilizerConfig configFor(Path file) throws Exception {
         try (RecordingReader r = RecordingFiles.open(file)) {
             return new StabilizerConfig(CameraGeometry.fromLens(r.info().widthPx(), r.info().heightPx(), 18.5, 4.5))
-                    .setAxisMapping(r.info().gyroAxes());
+                    .withAxisMapping(r.info().gyroAxes());
         }
     }
 

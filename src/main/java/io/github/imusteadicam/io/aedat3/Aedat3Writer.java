@@ -1,10 +1,10 @@
 package io.github.imusteadicam.io.aedat3;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.camera.PixelArray;
 import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
-import io.github.imusteadicam.core.warp.EventWarper;
 import io.github.imusteadicam.io.ChannelOutput;
 import io.github.imusteadicam.io.ImuAxisConversion;
 import io.github.imusteadicam.io.Provenance;
@@ -127,7 +127,7 @@ public final class Aedat3Writer implements RecordingWriter {
                 final long t = ets[i];
                 final int x = ex[i];
                 final int y = ey[i];
-                if (t < 0 || EventWarper.offArray(x, y, w - 1, h - 1) != 0) {
+                if (t < 0 || PixelArray.offArray(x, y, w - 1, h - 1) != 0) {
                     skipped++;
                     continue;
                 }
