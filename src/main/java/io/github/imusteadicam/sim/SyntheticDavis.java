@@ -33,8 +33,9 @@ import java.util.function.Consumer;
  * (|w| now plus the motion's angular-acceleration bound times the longest step), and the step is capped
  * at {@code maxStepUs}. Steps are whole microseconds and do not depend on the chunking.
  *
- * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection, one
- * texture sample and one log, except in tiles of 8 x 8 pixels that see one uniform intensity now and at
+ * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection and one
+ * texture sample; the log and the crossing test only when the intensity leaves the band within which the
+ * pixel cannot fire (kept in intensity, so that the log of most samples is never taken), except in tiles of 8 x 8 pixels that see one uniform intensity now and at
  * the last step ({@link Texture#uniformIntensity}, tested on the tile's corner rays, first for blocks of
  * 4 x 4 tiles): those cannot change, so they are skipped with the same result bit for bit. Nothing is
  * allocated per event.
@@ -46,6 +47,8 @@ public final class SyntheticDavis {
     private static final int TILE_PX = 8;
     /** Side of a block of tiles, in tiles. */
     private static final int BLOCK_TILES = 4;
+    /** Relative margin of the intensity band inside which a pixel cannot fire ({@code Run.setRef}). */
+    private static final double QUIET_MARGIN = 1e-9;
 
     private final SimulationConfig config;
     private final PlanarScene scene;
@@ -135,9 +138,15 @@ public final class SyntheticDavis {
         /** Behind a lens: the bearing of every pixel centre, for the ground truth (null for the pinhole). */
         private final double[] pixelBearingX;
         private final double[] pixelBearingY;
+        /** Intensity of every pixel at the last step it was evaluated; its log intensity is log(this + eps). */
         private final double[] intensityPrev;
-        private final double[] logPrev;
         private final double[] logRef;
+        /**
+         * Per pixel, intensities strictly between these cannot cross a threshold of the current reference
+         * (see {@link #setRef}): such a pixel needs neither a log nor the crossing test.
+         */
+        private final double[] quietLow;
+        private final double[] quietHigh;
         private final double[] thresholdOn;
         private final double[] thresholdOff;
         /** End of the current reset hold (refractory or warm-up), us after t0. */
@@ -207,8 +216,9 @@ public final class SyntheticDavis {
             tileUnchanged = new boolean[tiles];
             tileHoldMaxUs = new double[tiles];
             intensityPrev = new double[pixels];
-            logPrev = new double[pixels];
             logRef = new double[pixels];
+            quietLow = new double[pixels];
+            quietHigh = new double[pixels];
             holdEndUs = new double[pixels];
             thresholdOn = new double[pixels];
             thresholdOff = new double[pixels];
@@ -253,8 +263,10 @@ public final class SyntheticDavis {
         void execute() {
             long warmupUs = config.warmupUs();
             motion.orientation(0, rotation);
-            sampleLog(logPrev);
-            System.arraycopy(logPrev, 0, logRef, 0, pixels);
+            for (int i = 0; i < pixels; i++) {
+                intensityPrev[i] = intensity(i);
+                setRef(i, logOf(intensityPrev[i]));
+            }
             java.util.Arrays.fill(holdEndUs, warmupUs);
             nextNoiseUs = noiseRatePerUs > 0 ? warmupUs + exponential() : Double.POSITIVE_INFINITY;
             nextHotUs = hotPixel >= 0 ? warmupUs : Long.MAX_VALUE;
@@ -301,12 +313,21 @@ public final class SyntheticDavis {
             return -Math.log(1 - noiseRandom.nextDouble()) / noiseRatePerUs;
         }
 
-        /** Log intensity of every pixel for the orientation in {@link #rotation}. */
-        private void sampleLog(double[] out) {
-            for (int i = 0; i < pixels; i++) {
-                intensityPrev[i] = intensity(i);
-                out[i] = Math.log(intensityPrev[i] + logEps);
-            }
+        /** Log intensity of a linear intensity, the one place it is computed. */
+        private double logOf(double intensity) {
+            return Math.log(intensity + logEps);
+        }
+
+        /**
+         * Sets the reference level of pixel {@code i} and the intensity band within which it cannot fire:
+         * below {@code exp(ref + on) (1 - 1e-9) - eps}, {@code log(I + eps)} stays below {@code ref + on}
+         * (the 1e-9 margin is far above the few ulps of exp, log and the sums), and likewise above the OFF
+         * level. Any intensity outside the band takes the exact path, so the band changes no event.
+         */
+        private void setRef(int i, double ref) {
+            logRef[i] = ref;
+            quietHigh[i] = Math.exp(ref + thresholdOn[i]) * (1 - QUIET_MARGIN) - logEps;
+            quietLow[i] = Math.exp(ref - thresholdOff[i]) * (1 + QUIET_MARGIN) - logEps;
         }
 
         /** Linear intensity of pixel {@code pixel} (mean over its sample points) for {@link #rotation}. */
@@ -385,15 +406,20 @@ public final class SyntheticDavis {
         private double advance(int firstPixel, int endPixel, double start, double end, long endUs, double span) {
             double holdMax = Double.NEGATIVE_INFINITY;
             for (int i = firstPixel; i < endPixel; i++) {
-                double l0 = logPrev[i];
                 double intensity = intensity(i);
-                // Flat areas (most of the Fig. 5 paper) give the same intensity again: skip the log.
-                double l1 = intensity == intensityPrev[i] ? l0 : Math.log(intensity + logEps);
+                double previous = intensityPrev[i];
                 intensityPrev[i] = intensity;
-                logPrev[i] = l1;
                 double hold = holdEndUs[i];
+                if (hold <= start && intensity > quietLow[i] && intensity < quietHigh[i]) {
+                    // Out of reset and inside the band: no crossing, nothing changes but the intensity.
+                    holdMax = Math.max(holdMax, hold);
+                    continue;
+                }
+                double l0 = logOf(previous);
+                // Flat areas (most of the Fig. 5 paper) give the same intensity again: skip the log.
+                double l1 = intensity == previous ? l0 : logOf(intensity);
                 if (hold >= end) {
-                    logRef[i] = l1;
+                    setRef(i, l1);
                     holdMax = Math.max(holdMax, hold);
                     continue;
                 }
@@ -440,7 +466,7 @@ public final class SyntheticDavis {
                         from = tc;
                     }
                 }
-                logRef[i] = ref;
+                setRef(i, ref);
                 holdEndUs[i] = hold;
                 holdMax = Math.max(holdMax, hold);
             }
@@ -458,7 +484,7 @@ public final class SyntheticDavis {
             for (int v = ty * TILE_PX; v < rowEnd; v++) {
                 for (int i = v * width + tx * TILE_PX; i < v * width + colEnd; i++) {
                     if (holdEndUs[i] > start) {
-                        logRef[i] = logPrev[i];
+                        setRef(i, logOf(intensityPrev[i]));
                     }
                 }
             }

@@ -11,7 +11,9 @@ import org.junit.jupiter.api.Test;
  * The simulator's output is bit-identical to the reference runs: every event (time, pixel, polarity,
  * kind), its ground truth (the doubles' bits) and every IMU sample, digested with SHA-256. The expected
  * digests and counts were computed with the per-pixel full-frame simulator before the tile culling was
- * added; any change to an event, a truth value or a sample changes the digest.
+ * added (the Fig. 4 runs on a DAVIS346 and with supersampling, with the simulator that evaluated every
+ * pixel's log intensity at every step); any change to an event, a truth value or a sample changes the
+ * digest.
  */
 class SimulatorGoldenTest {
 
@@ -57,6 +59,19 @@ class SimulatorGoldenTest {
     @Test
     void fig4OfficePan() throws Exception {
         assertEquals("206795/150/46cea5dc29c4a56d", digest(SimulationPresets.paperFig4OfficePan(3, 150_000)));
+    }
+
+    @Test
+    void fig4OfficePanOnDavis346() throws Exception {
+        assertEquals("549857/250/7bd6fd13f0847bf5", digest(SimulationPresets.paperFig4OfficePanDavis346(2, 250_000)));
+    }
+
+    @Test
+    void fig4OfficePanWithSupersamplingAndAnOffset() throws Exception {
+        CameraModel cam = CameraModel.davis240();
+        SimulationConfig cfg = SimulationPresets.config(cam, 4, 200_000).supersample(2).t0Us(5_000).build();
+        assertEquals("250073/200/abc1a236d7289310", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig4Scene(cam, 4),
+                SimulationPresets.paperFig4Motion(200_000))));
     }
 
     @Test
