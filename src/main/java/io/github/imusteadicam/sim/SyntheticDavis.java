@@ -160,6 +160,12 @@ public final class SyntheticDavis {
         private final double noiseRatePerUs;
         private final int hotPixel;
         private final double[] rotation = new double[9];
+        /**
+         * The elements of {@link #rotation}, as fields: the pixel loops store into double arrays, which
+         * could be {@code rotation}, so the JIT would reload its elements for every pixel; fields it keeps
+         * in registers.
+         */
+        private double r0, r1, r2, r3, r4, r5, r6, r7, r8;
         private final double[] rate = new double[3];
         private final double[] truthRotation = new double[9];
         private final double[] truth = new double[2];
@@ -262,7 +268,7 @@ public final class SyntheticDavis {
 
         void execute() {
             long warmupUs = config.warmupUs();
-            motion.orientation(0, rotation);
+            orient(0);
             for (int i = 0; i < pixels; i++) {
                 intensityPrev[i] = intensity(i);
                 setRef(i, logOf(intensityPrev[i]));
@@ -330,22 +336,35 @@ public final class SyntheticDavis {
             quietLow[i] = Math.exp(ref - thresholdOff[i]) * (1 + QUIET_MARGIN) - logEps;
         }
 
+        /** Intensity along the camera bearing (bx, by, 1) rotated by {@link #rotation} (its copy r0..r8). */
+        private double intensityAlongBearing(double bx, double by) {
+            return scene.intensityAlong(r0 * bx + r1 * by + r2, r3 * bx + r4 * by + r5, r6 * bx + r7 * by + r8);
+        }
+
+        /** Sets {@link #rotation} to the orientation at {@code tS} and copies it to r0..r8. */
+        private void orient(double tS) {
+            double[] r = rotation;
+            motion.orientation(tS, r);
+            r0 = r[0];
+            r1 = r[1];
+            r2 = r[2];
+            r3 = r[3];
+            r4 = r[4];
+            r5 = r[5];
+            r6 = r[6];
+            r7 = r[7];
+            r8 = r[8];
+        }
+
         /** Linear intensity of pixel {@code pixel} (mean over its sample points) for {@link #rotation}. */
         private double intensity(int pixel) {
-            double[] r = rotation;
             int base = pixel * samplesPerPixel;
             if (samplesPerPixel == 1) {
-                double bx = bearingX[base];
-                double by = bearingY[base];
-                return scene.intensityAlong(r[0] * bx + r[1] * by + r[2], r[3] * bx + r[4] * by + r[5],
-                        r[6] * bx + r[7] * by + r[8]);
+                return intensityAlongBearing(bearingX[base], bearingY[base]);
             }
             double sum = 0;
             for (int s = 0; s < samplesPerPixel; s++) {
-                double bx = bearingX[base + s];
-                double by = bearingY[base + s];
-                sum += scene.intensityAlong(r[0] * bx + r[1] * by + r[2], r[3] * bx + r[4] * by + r[5],
-                        r[6] * bx + r[7] * by + r[8]);
+                sum += intensityAlongBearing(bearingX[base + s], bearingY[base + s]);
             }
             return sum / samplesPerPixel;
         }
@@ -353,7 +372,7 @@ public final class SyntheticDavis {
         /** Advances every pixel from {@code startUs} to {@code endUs} (us after t0) and appends the events. */
         private void step(long startUs, long endUs) {
             stepCount = 0;
-            motion.orientation(endUs * 1e-6, rotation);
+            orient(endUs * 1e-6);
             double start = startUs;
             double end = endUs;
             double span = end - start;
