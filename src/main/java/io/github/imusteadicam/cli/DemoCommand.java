@@ -46,6 +46,9 @@ public final class DemoCommand implements Callable<Integer> {
 
     PrintStream out = System.out;
 
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
     @Override
     public Integer call() throws java.io.IOException {
         if (!(seconds > 0.05 && seconds <= 60)) {
@@ -99,9 +102,12 @@ public final class DemoCommand implements Callable<Integer> {
             r = io.github.imusteadicam.report.ReportRecording.collect(reader, config, Long.MIN_VALUE / 4, Long.MAX_VALUE / 4,
                     Integer.MAX_VALUE, true);
         }
+        // the demo's stabilizer is the simulation's own configuration, not command options: only tool, command and time
+        io.github.imusteadicam.io.Provenance made = io.github.imusteadicam.batch.RunProvenance.of(
+                spec.root().commandLine().getParseResult().originalArgs()).shared();
         io.github.imusteadicam.report.StabilizationReport.Result res = io.github.imusteadicam.report.StabilizationReport.write(r,
                 new io.github.imusteadicam.report.StabilizationReport.Settings(50_000, null, SimulatedEvaluation.DEFAULT_WINDOW_US,
-                        3, false, "DROP", true, null), dir, "simulated Fig. 5 shake");
+                        3, false, "DROP", true, null, made.entries()), dir, "simulated Fig. 5 shake");
         out.printf(Locale.ROOT, "%nReport of the simulated recording (first row's settings) written to %s%n", dir.toAbsolutePath());
         out.printf(Locale.ROOT, "  best-gain.png, fastest.png, at.png (raw | stabilized, zoom, overlay), motion.png (gyro and transform), metrics.json "
                 + "(S_G gain x%.3f)%n", res.quality().gaussianGain());

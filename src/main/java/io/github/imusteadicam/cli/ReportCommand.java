@@ -13,6 +13,7 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -81,8 +82,9 @@ public final class ReportCommand implements Callable<Integer> {
         if (rec.stats.imuUsed == 0) {
             throw new StabilizationRefusedException(input + ": the recording holds no IMU samples, so there is nothing to report");
         }
-        StabilizationReport.Result res = StabilizationReport.write(rec, report.settings(stabilizer.offArray.name(), sources.toMap(config)), dir,
-                input.getFileName().toString());
+        Map<String, String> made = stabilizer.provenance(spec).forFile(input, rec.info, config).entries();
+        StabilizationReport.Result res = StabilizationReport.write(rec,
+                report.settings(stabilizer.offArray.name(), sources.toMap(config), made), dir, input.getFileName().toString());
         out.print(describe(res, rec, dir));
         out.println("  camera  " + sources.describe(config, pitch));
         out.flush();

@@ -92,8 +92,9 @@ public final class ReportOptions {
         return toS == null ? Long.MAX_VALUE / 4 : Math.round(toS * 1e6);
     }
 
-    StabilizationReport.Settings settings(String offArrayPolicy, java.util.Map<String, Object> cameraSources) {
+    StabilizationReport.Settings settings(String offArrayPolicy, java.util.Map<String, Object> cameraSources,
+            java.util.Map<String, String> provenance) {
         return new StabilizationReport.Settings(windowMs == null ? 0 : Math.max(1, Math.round(windowMs * 1000)), atS == null ? null : Math.round(atS * 1e6),
-                Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack, cameraSources);
+                Math.round(metricsWindowMs * 1000), scale, black, offArrayPolicy, holdBack, cameraSources, provenance);
     }
 }

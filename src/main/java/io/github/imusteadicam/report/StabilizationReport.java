@@ -3,6 +3,7 @@ package io.github.imusteadicam.report;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.StabilizerStats;
 import io.github.imusteadicam.core.camera.CameraGeometry;
+import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.metrics.GaussianSharpness;
 import io.github.imusteadicam.metrics.NearestPixelSharpness;
 import io.github.imusteadicam.metrics.QualityReport;
@@ -45,9 +46,11 @@ public final class StabilizationReport {
      * @param offArrayPolicy the policy the user asked for (recorded in metrics.json; the report itself flags)
      * @param holdBack whether events were held back for interpolation
      * @param cameraSources focal length, centre and bias with where each came from ({@code CameraProvenance.toMap}), or null
+     * @param provenance what made the report: tool, version, command line, time, input, camera model and calibration
+     *     with their sources (the entries of {@code RunProvenance.forFile}), or null
      */
     public record Settings(long imageWindowUs, Long atUs, long metricsWindowUs, int scale, boolean blackBackground,
-            String offArrayPolicy, boolean holdBack, Map<String, Object> cameraSources) {}
+            String offArrayPolicy, boolean holdBack, Map<String, Object> cameraSources, Map<String, String> provenance) {}
 
     /** One image: where it is, its window, and the sharpness gain inside that window. */
     public record Image(String name, Path file, double fromS, double toS, double gain, int rawEvents, int stabilizedEvents) {}
@@ -211,7 +214,19 @@ public final class StabilizationReport {
     private static Map<String, Object> metricsMap(ReportRecording r, Settings s, QualityReport q, SharpnessGain gain,
             SharpnessSeries gRaw, SharpnessSeries gOut, TimeWindows windows, List<Image> images, String sourceName) {
         Map<String, Object> m = new LinkedHashMap<>();
+        if (s.provenance() != null) {
+            m.put("provenance", s.provenance());
+        }
         m.put("source", sourceName);
+        List<Map.Entry<String, String>> made = Provenance.find(r.info.headerText());
+        if (!made.isEmpty()) {
+            // what made the input, oldest first (a file stabilized twice has each key twice)
+            List<Object> entries = new ArrayList<>();
+            for (Map.Entry<String, String> e : made) {
+                entries.add(Map.of(e.getKey(), e.getValue()));
+            }
+            m.put("inputProvenance", entries);
+        }
         m.put("format", r.info.format());
         m.put("sensor", r.info.sensor());
         m.put("events", r.events);
