@@ -1,6 +1,8 @@
 @echo off
 rem steadicam launcher (Windows): finds Java 17 or newer (JAVA_HOME, else java on the PATH) and runs
 rem steadicam.jar with it. STEADICAM_JAR names another jar; STEADICAM_JAVA_OPTS adds JVM options (e.g. -Xmx4g).
+rem Inside a parenthesised block, paths are expanded late (with exclamation marks): a path such as
+rem "C:\Program Files (x86)" expanded early (with percent signs) would end the block at its ")".
 setlocal EnableExtensions EnableDelayedExpansion
 
 set "HERE=%~dp0"
@@ -9,47 +11,63 @@ if not defined JAR if exist "%HERE%steadicam.jar" set "JAR=%HERE%steadicam.jar"
 if not defined JAR if exist "%HERE%..\steadicam.jar" set "JAR=%HERE%..\steadicam.jar"
 if not defined JAR if exist "%HERE%..\target\steadicam.jar" set "JAR=%HERE%..\target\steadicam.jar"
 if not defined JAR (
-    echo steadicam: cannot find steadicam.jar beside %HERE% or in %HERE%..\target ^(build it with: mvn -B -q package -DskipTests, or set STEADICAM_JAR^) 1>&2
+    echo steadicam: cannot find steadicam.jar beside !HERE! or in !HERE!..\target ^(build it with: mvn -B -q package -DskipTests, or set STEADICAM_JAR^) 1>&2
     exit /b 1
 )
-if not exist "%JAR%" (
-    echo steadicam: STEADICAM_JAR is %JAR%, which does not exist 1>&2
+if not exist "!JAR!" (
+    echo steadicam: STEADICAM_JAR is !JAR!, which does not exist 1>&2
     exit /b 1
 )
 
-if defined JAVA_HOME (
-    set "JAVA=%JAVA_HOME%\bin\java.exe"
-    if not exist "!JAVA!" (
-        echo steadicam: JAVA_HOME is %JAVA_HOME%, but !JAVA! does not exist; point JAVA_HOME at a JDK 17 or newer, or unset it 1>&2
-        exit /b 1
-    )
-    set "FROM=JAVA_HOME (%JAVA_HOME%)"
-) else (
-    set "JAVA="
-    for /f "delims=" %%j in ('where java 2^>nul') do if not defined JAVA set "JAVA=%%j"
-    if not defined JAVA (
-        echo steadicam: no Java found: install a JDK 17 or newer ^(e.g. from adoptium.net^) or set JAVA_HOME 1>&2
-        exit /b 1
-    )
-    set "FROM=the PATH (!JAVA!)"
+rem JAVA_HOME first, else the PATH; flat with goto, since a "for /f" that prints nothing inside a block ends
+rem the block in some cmd.exe emulations (Wine)
+set "JAVA="
+if defined JAVA_HOME goto javahome
+for /f "delims=" %%j in ('where java 2^>nul') do if not defined JAVA set "JAVA=%%j"
+if not defined JAVA (
+    echo steadicam: no Java found: install a JDK 17 or newer ^(e.g. from adoptium.net^) or set JAVA_HOME 1>&2
+    exit /b 1
 )
+set "FROM=the PATH (!JAVA!)"
+goto version
+:javahome
+set "JAVA=!JAVA_HOME!\bin\java.exe"
+if not exist "!JAVA!" (
+    echo steadicam: JAVA_HOME is !JAVA_HOME!, but !JAVA! does not exist; point JAVA_HOME at a JDK 17 or newer, or unset it 1>&2
+    exit /b 1
+)
+set "FROM=JAVA_HOME (!JAVA_HOME!)"
 
-rem the version from `java -version`: 17.0.2, 21, 1.8.0_292 ...
+:version
+rem the version from the line `... version "17.0.2" ...` of `java -version` (17.0.2, 21, 1.8.0_292 ...). The command
+rem starts with "call", not with a quote: cmd /c would strip the first and the last quote of the line.
 set "VERSION="
-for /f "tokens=3" %%v in ('"!JAVA!" -version 2^>^&1 ^| findstr /i /c:"version"') do if not defined VERSION set "VERSION=%%~v"
+for /f "tokens=2,3" %%u in ('call "!JAVA!" -version 2^>^&1') do (
+    if /i "%%u"=="version" if not defined VERSION set "VERSION=%%~v"
+)
 if not defined VERSION (
     echo steadicam: cannot tell the version of the Java from !FROM!; steadicam needs Java 17 or newer 1>&2
     exit /b 1
 )
+set "MAJOR="
 for /f "tokens=1,2 delims=.-+_" %%a in ("!VERSION!") do (
     set "MAJOR=%%a"
     if "%%a"=="1" set "MAJOR=%%b"
+)
+set "DIGITS=x!MAJOR!"
+for /f "delims=0123456789" %%d in ("!MAJOR!") do set "DIGITS="
+if not defined MAJOR set "DIGITS="
+if not defined DIGITS (
+    echo steadicam: cannot tell the version of the Java from !FROM! ^(it says "!VERSION!"^); steadicam needs Java 17 or newer 1>&2
+    exit /b 1
 )
 if !MAJOR! LSS 17 (
     echo steadicam: the Java from !FROM! is version !VERSION!; steadicam needs Java 17 or newer ^(set JAVA_HOME to a JDK 17+^) 1>&2
     exit /b 1
 )
 
-rem lz4-java and zstd-jni load native code: allow it (the jar's manifest says the same for java -jar)
-"!JAVA!" --enable-native-access=ALL-UNNAMED %STEADICAM_JAVA_OPTS% -jar "%JAR%" %*
+rem lz4-java and zstd-jni load native code: allow it (the jar's manifest says the same for java -jar).
+rem Delayed expansion off, so that a "!" in an argument (a file name) reaches steadicam unchanged.
+setlocal DisableDelayedExpansion
+"%JAVA%" --enable-native-access=ALL-UNNAMED %STEADICAM_JAVA_OPTS% -jar "%JAR%" %*
 exit /b %ERRORLEVEL%
