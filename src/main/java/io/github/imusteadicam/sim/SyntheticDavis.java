@@ -35,7 +35,8 @@ import java.util.function.Consumer;
  *
  * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection and one
  * texture sample; the log and the crossing test only when the intensity leaves the band within which the
- * pixel cannot fire (kept in intensity, so that the log of most samples is never taken), except in tiles of 8 x 8 pixels that see one uniform intensity now and at
+ * pixel cannot fire (kept in intensity, so that the log of most samples is never taken). Steps are run in
+ * batches, tile row by tile row, so that a row's pixel state and texture stay in the cache. Except in tiles of 8 x 8 pixels that see one uniform intensity now and at
  * the last step ({@link Texture#uniformIntensity}, tested on the tile's corner rays, first for blocks of
  * 4 x 4 tiles): those cannot change, so they are skipped with the same result bit for bit. Nothing is
  * allocated per event.
@@ -47,6 +48,8 @@ public final class SyntheticDavis {
     private static final int TILE_PX = 8;
     /** Side of a block of tiles, in tiles. */
     private static final int BLOCK_TILES = 4;
+    /** Steps simulated together, tile row by tile row (see {@code Run.advanceBatch}). */
+    private static final int BATCH_STEPS = 8;
     /** Relative margin of the intensity band inside which a pixel cannot fire ({@code Run.setRef}). */
     private static final double QUIET_MARGIN = 1e-9;
 
@@ -170,12 +173,15 @@ public final class SyntheticDavis {
         private final double[] truthRotation = new double[9];
         private final double[] truth = new double[2];
         private final SimulatedChunk chunk;
-        // Events of the current step before sorting.
-        private long[] stepTsUs = new long[1024];
-        private int[] stepPixel = new int[1024];
-        private byte[] stepPolarity = new byte[1024];
-        private byte[] stepKind = new byte[1024];
-        private int stepCount;
+        /** The steps of the batch being simulated: start and end (us after t0), rotation at the end. */
+        private final long[] batchStartUs = new long[BATCH_STEPS];
+        private final long[] batchEndUs = new long[BATCH_STEPS];
+        private final double[] batchRotation = new double[9 * BATCH_STEPS];
+        /** Per step of the batch, per tile: {@link #tileUnchanged} of that step. */
+        private final boolean[][] batchUnchanged;
+        /** Per step of the batch, its events before sorting; {@link #stepEvents} is the one being filled. */
+        private final StepEvents[] batchEvents = new StepEvents[BATCH_STEPS];
+        private StepEvents stepEvents;
         private final int[] bucket;
         private double nextNoiseUs;
         private long nextHotUs;
@@ -220,6 +226,10 @@ public final class SyntheticDavis {
             tileValue = new double[tiles];
             java.util.Arrays.fill(tileValue, Double.NaN);
             tileUnchanged = new boolean[tiles];
+            batchUnchanged = new boolean[BATCH_STEPS][tiles];
+            for (int k = 0; k < BATCH_STEPS; k++) {
+                batchEvents[k] = new StepEvents();
+            }
             tileHoldMaxUs = new double[tiles];
             intensityPrev = new double[pixels];
             logRef = new double[pixels];
@@ -286,30 +296,42 @@ public final class SyntheticDavis {
             double maxRate = motion.maxRateRadPerS();
             long maxStepUs = config.maxStepUs();
             while (tUs < durationUs) {
-                double rateBound = maxRate;
-                if (Double.isFinite(accelBound)) {
-                    motion.bodyRateRadPerS(tUs * 1e-6, rate);
-                    double now = Math.sqrt(rate[0] * rate[0] + rate[1] * rate[1] + rate[2] * rate[2]);
-                    rateBound = Math.min(maxRate, now + accelBound * maxStepUs * 1e-6);
+                int n = 0;
+                while (n < BATCH_STEPS && tUs < durationUs) {
+                    double rateBound = maxRate;
+                    if (Double.isFinite(accelBound)) {
+                        motion.bodyRateRadPerS(tUs * 1e-6, rate);
+                        double now = Math.sqrt(rate[0] * rate[0] + rate[1] * rate[1] + rate[2] * rate[2]);
+                        rateBound = Math.min(maxRate, now + accelBound * maxStepUs * 1e-6);
+                    }
+                    long dtUs = maxStepUs;
+                    if (rateBound > 0) {
+                        double dtBound = config.maxShiftPerStepPx() / (speedPerRad * rateBound) * 1e6;
+                        dtUs = Math.max(1, Math.min(maxStepUs, (long) Math.floor(dtBound)));
+                    }
+                    long endUs = Math.min(durationUs, tUs + dtUs);
+                    batchStartUs[n] = tUs;
+                    batchEndUs[n] = endUs;
+                    motion.orientation(endUs * 1e-6, rotation);
+                    System.arraycopy(rotation, 0, batchRotation, 9 * n, 9);
+                    n++;
+                    tUs = endUs;
                 }
-                long dtUs = maxStepUs;
-                if (rateBound > 0) {
-                    double dtBound = config.maxShiftPerStepPx() / (speedPerRad * rateBound) * 1e6;
-                    dtUs = Math.max(1, Math.min(maxStepUs, (long) Math.floor(dtBound)));
-                }
-                long endUs = Math.min(durationUs, tUs + dtUs);
-                step(tUs, endUs);
-                steps++;
-                tUs = endUs;
-                if (tUs - chunkStartUs >= config.chunkDurationUs()
-                        || chunk.events.size >= config.maxEventsPerChunk() || tUs == durationUs) {
-                    imu.fill(chunk.imu, chunkStartUs, tUs);
-                    chunk.startUs = t0Us + chunkStartUs;
-                    chunk.endUs = t0Us + tUs;
-                    chunk.index = chunkIndex++;
-                    consumer.accept(chunk);
-                    chunk.clear();
-                    chunkStartUs = tUs;
+                advanceBatch(n);
+                for (int k = 0; k < n; k++) {
+                    finishStep(k);
+                    steps++;
+                    long endUs = batchEndUs[k];
+                    if (endUs - chunkStartUs >= config.chunkDurationUs()
+                            || chunk.events.size >= config.maxEventsPerChunk() || endUs == durationUs) {
+                        imu.fill(chunk.imu, chunkStartUs, endUs);
+                        chunk.startUs = t0Us + chunkStartUs;
+                        chunk.endUs = t0Us + endUs;
+                        chunk.index = chunkIndex++;
+                        consumer.accept(chunk);
+                        chunk.clear();
+                        chunkStartUs = endUs;
+                    }
                 }
             }
             lastStepCount = steps;
@@ -343,8 +365,18 @@ public final class SyntheticDavis {
 
         /** Sets {@link #rotation} to the orientation at {@code tS} and copies it to r0..r8. */
         private void orient(double tS) {
+            motion.orientation(tS, rotation);
+            copyRotationToFields();
+        }
+
+        /** Sets {@link #rotation} and r0..r8 to the rotation at the end of step {@code k} of the batch. */
+        private void useStepRotation(int k) {
+            System.arraycopy(batchRotation, 9 * k, rotation, 0, 9);
+            copyRotationToFields();
+        }
+
+        private void copyRotationToFields() {
             double[] r = rotation;
-            motion.orientation(tS, r);
             r0 = r[0];
             r1 = r[1];
             r2 = r[2];
@@ -369,41 +401,63 @@ public final class SyntheticDavis {
             return sum / samplesPerPixel;
         }
 
-        /** Advances every pixel from {@code startUs} to {@code endUs} (us after t0) and appends the events. */
-        private void step(long startUs, long endUs) {
-            stepCount = 0;
-            orient(endUs * 1e-6);
-            double start = startUs;
-            double end = endUs;
-            double span = end - start;
-            markUnchangedTiles();
+        /**
+         * Advances every pixel over the first {@code n} steps of the batch, tile row by tile row and, in
+         * each, step by step: a row's pixels and the texture they see stay in the cache over the batch.
+         * Every pixel and tile evolves on its own, so the order changes nothing; each step's events are
+         * kept apart, in the pixel order of a full-frame pass.
+         */
+        private void advanceBatch(int n) {
+            for (int k = 0; k < n; k++) {
+                useStepRotation(k);
+                markUnchangedTiles();
+                System.arraycopy(tileUnchanged, 0, batchUnchanged[k], 0, tileUnchanged.length);
+                batchEvents[k].count = 0;
+            }
             int[] active = activeTiles;
             for (int ty = 0; ty < tilesY; ty++) {
-                int activeCount = 0;
-                for (int tx = 0; tx < tilesX; tx++) {
-                    int tile = ty * tilesX + tx;
-                    if (!tileUnchanged[tile]) {
-                        active[activeCount++] = tx;
-                        tileHoldMaxUs[tile] = Double.NEGATIVE_INFINITY;
-                    } else if (tileHoldMaxUs[tile] > start) {
-                        holdUnchanged(tx, ty, start);
-                    }
-                }
-                if (activeCount == 0) {
-                    continue;
-                }
-                // Row by row, so that the events come in the same pixel order as from a full-frame pass.
-                int rowEnd = Math.min(height, (ty + 1) * TILE_PX);
-                for (int v = ty * TILE_PX; v < rowEnd; v++) {
-                    for (int a = 0; a < activeCount; a++) {
-                        int tx = active[a];
+                for (int k = 0; k < n; k++) {
+                    useStepRotation(k);
+                    stepEvents = batchEvents[k];
+                    boolean[] unchanged = batchUnchanged[k];
+                    long endUs = batchEndUs[k];
+                    double start = batchStartUs[k];
+                    double end = endUs;
+                    double span = end - start;
+                    int activeCount = 0;
+                    for (int tx = 0; tx < tilesX; tx++) {
                         int tile = ty * tilesX + tx;
-                        int from = v * width + tx * TILE_PX;
-                        int to = v * width + Math.min(width, (tx + 1) * TILE_PX);
-                        tileHoldMaxUs[tile] = Math.max(tileHoldMaxUs[tile], advance(from, to, start, end, endUs, span));
+                        if (!unchanged[tile]) {
+                            active[activeCount++] = tx;
+                            tileHoldMaxUs[tile] = Double.NEGATIVE_INFINITY;
+                        } else if (tileHoldMaxUs[tile] > start) {
+                            holdUnchanged(tx, ty, start);
+                        }
+                    }
+                    if (activeCount == 0) {
+                        continue;
+                    }
+                    // Row by row, so that the events come in the same pixel order as from a full-frame pass.
+                    int rowEnd = Math.min(height, (ty + 1) * TILE_PX);
+                    for (int v = ty * TILE_PX; v < rowEnd; v++) {
+                        for (int a = 0; a < activeCount; a++) {
+                            int tx = active[a];
+                            int tile = ty * tilesX + tx;
+                            int from = v * width + tx * TILE_PX;
+                            int to = v * width + Math.min(width, (tx + 1) * TILE_PX);
+                            tileHoldMaxUs[tile] = Math.max(tileHoldMaxUs[tile], advance(from, to, start, end, endUs, span));
+                        }
                     }
                 }
             }
+        }
+
+        /** Adds the noise and hot-pixel events of step {@code k} of the batch and appends its events, sorted. */
+        private void finishStep(int k) {
+            stepEvents = batchEvents[k];
+            long startUs = batchStartUs[k];
+            long endUs = batchEndUs[k];
+            double end = endUs;
             while (nextNoiseUs < end) {
                 long ts = (long) Math.floor(nextNoiseUs);
                 int pixel = noiseRandom.nextInt(pixels);
@@ -548,23 +602,17 @@ public final class SyntheticDavis {
         }
 
         private void addStepEvent(long tsUs, int pixel, boolean on, byte kind) {
-            if (stepCount == stepTsUs.length) {
-                int c = stepCount * 2;
-                stepTsUs = java.util.Arrays.copyOf(stepTsUs, c);
-                stepPixel = java.util.Arrays.copyOf(stepPixel, c);
-                stepPolarity = java.util.Arrays.copyOf(stepPolarity, c);
-                stepKind = java.util.Arrays.copyOf(stepKind, c);
-            }
-            int k = stepCount++;
-            stepTsUs[k] = tsUs;
-            stepPixel[k] = pixel;
-            stepPolarity[k] = (byte) (on ? 1 : 0);
-            stepKind[k] = kind;
+            stepEvents.add(tsUs, pixel, on, kind);
         }
 
         /** Stable counting sort of the step's events by timestamp, into the chunk, with their truth. */
         private void appendSorted(long startUs, long endUs) {
-            int n = stepCount;
+            StepEvents e = stepEvents;
+            long[] stepTsUs = e.tsUs;
+            int[] stepPixel = e.pixel;
+            byte[] stepPolarity = e.polarity;
+            byte[] stepKind = e.kind;
+            int n = e.count;
             if (n == 0) {
                 return;
             }
@@ -609,6 +657,30 @@ public final class SyntheticDavis {
                 chunk.truthYPx[j] = truth[1];
             }
             chunk.events.size = base + n;
+        }
+    }
+
+    /** The events of one step before sorting (grown when needed, reused from batch to batch). */
+    private static final class StepEvents {
+        long[] tsUs = new long[1024];
+        int[] pixel = new int[1024];
+        byte[] polarity = new byte[1024];
+        byte[] kind = new byte[1024];
+        int count;
+
+        void add(long ts, int p, boolean on, byte k) {
+            if (count == tsUs.length) {
+                int c = count * 2;
+                tsUs = java.util.Arrays.copyOf(tsUs, c);
+                pixel = java.util.Arrays.copyOf(pixel, c);
+                polarity = java.util.Arrays.copyOf(polarity, c);
+                kind = java.util.Arrays.copyOf(kind, c);
+            }
+            int i = count++;
+            tsUs[i] = ts;
+            pixel[i] = p;
+            polarity[i] = (byte) (on ? 1 : 0);
+            kind[i] = k;
         }
     }
 }
