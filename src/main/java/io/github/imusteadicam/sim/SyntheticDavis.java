@@ -36,10 +36,10 @@ import java.util.function.Consumer;
  * <p>Cost: per step and pixel one 3x3 rotation of the precomputed bearing, one plane intersection and one
  * texture sample; the log and the crossing test only when the intensity leaves the band within which the
  * pixel cannot fire (kept in intensity, so that the log of most samples is never taken). Steps are run in
- * batches, tile row by tile row, so that a row's pixel state and texture stay in the cache. Except in tiles of 8 x 8 pixels that see one uniform intensity now and at
- * the last step ({@link Texture#uniformIntensity}, tested on the tile's corner rays, first for blocks of
- * 4 x 4 tiles): those cannot change, so they are skipped with the same result bit for bit. Nothing is
- * allocated per event.
+ * batches, tile row by tile row, so that a row's pixel state and texture stay in the cache. Tiles of 8 x 8
+ * pixels that see one uniform intensity now and at the last step ({@link Texture#uniformIntensity},
+ * tested on the tile's corner rays, first for blocks of 4 x 4 tiles) cannot change, so they are skipped
+ * with the same result bit for bit. Nothing is allocated per event.
  */
 public final class SyntheticDavis {
     /** Thresholds are kept above this so that mismatch cannot make a pixel fire without a change. */
