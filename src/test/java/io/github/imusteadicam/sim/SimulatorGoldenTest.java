@@ -68,7 +68,7 @@ class SimulatorGoldenTest {
 
     @Test
     void fig4OfficePanWithSupersamplingAndAnOffset() throws Exception {
-        CameraModel cam = CameraModel.davis240();
+        CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
         SimulationConfig cfg = SimulationPresets.config(cam, 4, 200_000).supersample(2).t0Us(5_000).build();
         assertEquals("250073/200/abc1a236d7289310", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig4Scene(cam, 4),
                 SimulationPresets.paperFig4Motion(200_000))));
