@@ -98,6 +98,7 @@ public final class ChunkStabilizer {
                 held = spare;
                 spare = released;
                 held.clear();
+                moveLeading(in, released);
             } else {
                 merged.clear();
                 append(merged, held);
@@ -216,6 +217,35 @@ public final class ChunkStabilizer {
             }
             c.passThrough.clear();
             c.passThrough.addAll(keep);
+        }
+    }
+
+    /**
+     * Moves {@code src}'s IMU samples and pass-through records older than its first event (all of them
+     * when it has none) to the end of {@code dst}, which is written before it: they may be older than
+     * {@code dst}'s last events (AEDAT-4 keeps IMU and events in packets of their own), and a writer of one
+     * interleaved stream (AEDAT-2) must see them in time order.
+     */
+    private void moveLeading(RecordingChunk src, RecordingChunk dst) {
+        long first = src.events.size > 0 ? src.events.timestampUs[0] : Long.MAX_VALUE;
+        ImuBatch m = src.imu;
+        int j = 0;
+        while (j < m.size && m.timestampUs[j] < first) {
+            j++;
+        }
+        if (j > 0) {
+            copyImu(m, 0, j, dst.imu);
+            int rest = m.size - j;
+            m.size = 0;
+            copyImu(m, j, j + rest, m);
+        }
+        if (!src.passThrough.isEmpty()) {
+            keep.clear();
+            for (RecordingChunk.PassThrough p : src.passThrough) {
+                (p.timestampUs() < first ? dst.passThrough : keep).add(p);
+            }
+            src.passThrough.clear();
+            src.passThrough.addAll(keep);
         }
     }
 

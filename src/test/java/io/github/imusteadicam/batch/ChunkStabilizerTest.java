@@ -82,4 +82,50 @@ class ChunkStabilizerTest {
             }
         }
     }
+
+    /**
+     * AEDAT-4's packets: each chunk's IMU lags its events by 10 ms, as when an IMU packet follows the
+     * events packet it overlaps. Whatever the feeder returns, written chunk after chunk (each merged in
+     * time order by the writer), must be one stream in time order: no record older than one written before.
+     */
+    @Test
+    void imuThatLagsTheEventsStillLeavesInTimeOrder() {
+        ChunkStabilizer feeder = new ChunkStabilizer(new Stabilizer(new StabilizerConfig(
+                SimulatedEvaluation.geometryOf(REC.camera()))), OutputMode.FLAG, true);
+        RecordingChunk chunk = new RecordingChunk(1024, 64);
+        long newestWritten = Long.MIN_VALUE;
+        int imuWritten = 0;
+        for (int k = 0; k <= 10; k++) {
+            chunk.clear();
+            if (k < 10) {
+                for (long t = k * 20_000L; t < (k + 1) * 20_000L; t += 100) {
+                    chunk.events.add(t, 50, 50, true);
+                }
+                for (long t = Math.max(0, k * 20_000L - 10_000); t < (k + 1) * 20_000L - 10_000; t += 1000) {
+                    chunk.imu.add(t, 0, 0, 0, 0, -1, 0, 25);
+                }
+                feeder.process(chunk);
+            } else {
+                feeder.flush();
+            }
+            for (RecordingChunk out = feeder.next(); out != null; out = feeder.next()) {
+                long oldest = Long.MAX_VALUE;
+                long newest = Long.MIN_VALUE;
+                for (int i = 0; i < out.events.size; i++) {
+                    oldest = Math.min(oldest, out.events.timestampUs[i]);
+                    newest = Math.max(newest, out.events.timestampUs[i]);
+                }
+                for (int j = 0; j < out.imu.size; j++) {
+                    oldest = Math.min(oldest, out.imu.timestampUs[j]);
+                    newest = Math.max(newest, out.imu.timestampUs[j]);
+                }
+                imuWritten += out.imu.size;
+                if (oldest != Long.MAX_VALUE) {
+                    assertTrue(oldest >= newestWritten, "a record at " + oldest + " us after one at " + newestWritten);
+                    newestWritten = Math.max(newestWritten, newest);
+                }
+            }
+        }
+        assertEquals(190, imuWritten, "every IMU sample written once");
+    }
 }
