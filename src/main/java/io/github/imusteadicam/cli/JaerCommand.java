@@ -53,8 +53,7 @@ public final class JaerCommand implements Callable<Integer> {
                 out.println(installer.install(jar, force));
             }
             case uninstall -> out.println(installer.uninstall());
-            default -> out.println(installer.isInstalled() ? "installed in " + jaerHome + " (jAER " + installer.jaerVersion() + ")"
-                    : "not installed in " + jaerHome + " (jAER " + installer.jaerVersion() + ")");
+            default -> out.println(installer.status());
         }
         out.flush();
         return ExitCodes.OK;

@@ -5,9 +5,12 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.attribute.PosixFileAttributeView;
+import java.nio.file.attribute.PosixFileAttributes;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
@@ -29,7 +32,9 @@ import java.util.zip.ZipOutputStream;
  * both allowlists, after keeping a backup of the original jAER.jar. Both steps are idempotent; a
  * jAER update replaces jAER.jar and undoes the second one, so install again after updating. The
  * ready-made settings (filters/ of the project, bundled in the jar) go into DIR/filterSettings, the folder
- * jAER's filter window opens for "Import preferences..." (jAER runs from DIR).
+ * jAER's filter window opens for "Import preferences..." (jAER runs from DIR). A rewritten jAER.jar keeps
+ * the original's POSIX permissions and owner; the backup is taken anew whenever jAER.jar changed since
+ * the last install, so that uninstall gives back the jAER of the last update.
  *
  * <p>Uses no jAER types: it edits files only.
  */
@@ -71,14 +76,56 @@ public final class JaerInstaller {
     private final Path jaerJar;
     private final Path jarsDir;
     private final java.util.function.Predicate<Path> writable;
+    private final Replacer replacer;
+
+    /**
+     * Puts a file written beside {@code target} in its place. The seam through which tests simulate what
+     * jAER running on Windows causes: a jar it holds open cannot be replaced.
+     */
+    interface Replacer {
+        void replace(Path written, Path target) throws IOException;
+    }
+
+    /** What {@code steadicam jaer status} reports. */
+    public record Status(Kind kind, Path jaerHome, String jaerVersion, List<Path> bypassingAllowlists) {
+        public enum Kind {
+            NOT_INSTALLED,
+            INSTALLED,
+            /** In dist/jAER.jar, but jAER's development launchers read other allowlists that lack the filter. */
+            INSTALLED_BUT_BYPASSED
+        }
+
+        @Override
+        public String toString() {
+            String where = " in " + jaerHome + " (jAER " + jaerVersion + ")";
+            return switch (kind) {
+                case NOT_INSTALLED -> "not installed" + where;
+                case INSTALLED -> "installed" + where;
+                case INSTALLED_BUT_BYPASSED -> "installed" + where + " for jAER started from dist/jAER.jar; " + bypassNote(bypassingAllowlists);
+            };
+        }
+
+        static String bypassNote(List<Path> lists) {
+            return "NOT for jAER's development launchers (scripts/run-jaer-fast.sh and .bat, run-jaer-usb-trace.bat): they put "
+                    + "build/classes first on the class path, and its allowlist " + lists.get(0) + " does not list " + FILTER_CLASS
+                    + ", so jAER drops the filter. Start jAER from dist/jAER.jar, or add the class name to "
+                    + String.join(" and ", lists.stream().map(Path::toString).toList()) + " (jAER's build writes them anew)";
+        }
+    }
 
     public JaerInstaller(Path jaerHome) {
-        this(jaerHome, Files::isWritable);
+        this(jaerHome, Files::isWritable, JaerInstaller::atomicReplace);
     }
 
     /** With a writability probe (tests run as root, for whom every file is writable). */
     JaerInstaller(Path jaerHome, java.util.function.Predicate<Path> writable) {
+        this(jaerHome, writable, JaerInstaller::atomicReplace);
+    }
+
+    /** With a writability probe and the way files are replaced (tests simulate a locked jar). */
+    JaerInstaller(Path jaerHome, java.util.function.Predicate<Path> writable, Replacer replacer) {
         this.writable = writable;
+        this.replacer = replacer;
         this.jaerHome = jaerHome.toAbsolutePath().normalize();
         this.jaerJar = this.jaerHome.resolve("dist").resolve("jAER.jar");
         this.jarsDir = this.jaerHome.resolve("jars");
@@ -97,19 +144,26 @@ public final class JaerInstaller {
         checkPluginJar(pluginJar);
         checkWritable();
         List<String> actions = new ArrayList<>();
-        Path backup = jaerJar.resolveSibling(BACKUP_NAME);
-        if (!Files.exists(backup)) {
-            Files.copy(jaerJar, backup, StandardCopyOption.COPY_ATTRIBUTES);
-            actions.add("backed up " + jaerJar + " to " + backup);
-        }
-        Path target = jarsDir.resolve(PLUGIN_JAR_NAME);
-        Files.copy(pluginJar, target, StandardCopyOption.REPLACE_EXISTING);
-        actions.add("copied " + pluginJar + " to " + target);
-        if (rewriteAllowlists(true)) {
+        backUp(actions);
+        // the allowlists first: when jAER.jar is locked or denied, nothing else has been installed yet
+        if (rewriteAllowlists(true, actions)) {
             actions.add("added " + FILTER_CLASS + " to the filter allowlists in " + jaerJar);
         } else {
             actions.add(FILTER_CLASS + " was already in the allowlists of " + jaerJar);
         }
+        Path target = jarsDir.resolve(PLUGIN_JAR_NAME);
+        Path written = jarsDir.resolve(PLUGIN_JAR_NAME + ".part");
+        try {
+            Files.copy(pluginJar, written, StandardCopyOption.REPLACE_EXISTING);
+            keepAccess(jaerJar, written, actions); // whoever may start jAER may load the plugin
+            replace(written, target);
+        } catch (AccessDeniedException e) {
+            throw notWritable(jarsDir, "The allowlists in jAER.jar list the filter already; run the command again "
+                    + "with the rights to write " + jarsDir + ", or uninstall");
+        } finally {
+            Files.deleteIfExists(written);
+        }
+        actions.add("copied " + pluginJar + " to " + target);
         installPresets(actions);
         Properties record = new Properties();
         record.setProperty("jaerJarSha256", sha256(jaerJar));
@@ -117,7 +171,52 @@ public final class JaerInstaller {
         try (OutputStream out = Files.newOutputStream(jarsDir.resolve(RECORD_NAME))) {
             record.store(out, "written by steadicam jaer install; used by steadicam jaer uninstall");
         }
+        Status status = status();
+        if (status.kind() == Status.Kind.INSTALLED_BUT_BYPASSED) {
+            actions.add("note: " + Status.bypassNote(status.bypassingAllowlists()));
+        }
         return new Outcome(actions);
+    }
+
+    /**
+     * Backs up jAER.jar unless the backup is of the jar this installer last wrote from: a jAER.jar that
+     * changed since (a jAER update) is backed up anew, so uninstall restores the updated jAER.
+     */
+    private void backUp(List<String> actions) throws IOException {
+        Path backup = jaerJar.resolveSibling(BACKUP_NAME);
+        String why;
+        if (!Files.exists(backup)) {
+            why = "";
+        } else {
+            String written = recordedJarSha();
+            if (written != null ? written.equals(sha256(jaerJar)) : listsFilter()) {
+                return; // the backup is of the jar before our edit (no record: the jar already lists the filter)
+            }
+            why = " (jAER.jar changed since the last install; the older backup is replaced)";
+        }
+        Path part = jaerJar.resolveSibling(BACKUP_NAME + ".part");
+        try {
+            Files.copy(jaerJar, part, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.COPY_ATTRIBUTES);
+            Files.move(part, backup, StandardCopyOption.REPLACE_EXISTING);
+        } catch (AccessDeniedException e) {
+            throw notWritable(jaerJar.getParent(), "Nothing was changed");
+        } finally {
+            Files.deleteIfExists(part);
+        }
+        actions.add("backed up " + jaerJar + " to " + backup + why);
+    }
+
+    /** The SHA-256 of the jAER.jar the last install wrote, or null without an install record. */
+    private String recordedJarSha() throws IOException {
+        Path recordFile = jarsDir.resolve(RECORD_NAME);
+        if (!Files.isRegularFile(recordFile)) {
+            return null;
+        }
+        Properties record = new Properties();
+        try (InputStream in = Files.newInputStream(recordFile)) {
+            record.load(in);
+        }
+        return record.getProperty("jaerJarSha256");
     }
 
     /**
@@ -130,19 +229,13 @@ public final class JaerInstaller {
         List<String> actions = new ArrayList<>();
         Path backup = jaerJar.resolveSibling(BACKUP_NAME);
         Path recordFile = jarsDir.resolve(RECORD_NAME);
-        String writtenSha = null;
-        if (Files.isRegularFile(recordFile)) {
-            Properties record = new Properties();
-            try (InputStream in = Files.newInputStream(recordFile)) {
-                record.load(in);
-            }
-            writtenSha = record.getProperty("jaerJarSha256");
-        }
+        String writtenSha = recordedJarSha();
         if (Files.isRegularFile(backup) && writtenSha != null && writtenSha.equals(sha256(jaerJar))) {
-            Files.move(backup, jaerJar, StandardCopyOption.REPLACE_EXISTING);
+            keepAccess(jaerJar, backup, actions);
+            replace(backup, jaerJar);
             actions.add("restored " + jaerJar + " from " + backup);
         } else {
-            if (rewriteAllowlists(false)) {
+            if (rewriteAllowlists(false, actions)) {
                 actions.add("removed " + FILTER_CLASS + " from the allowlists in " + jaerJar);
             } else {
                 actions.add(FILTER_CLASS + " was not in the allowlists of " + jaerJar);
@@ -246,9 +339,31 @@ public final class JaerInstaller {
     /** True when the plugin jar is in DIR/jars and the class name is in both allowlists. */
     public boolean isInstalled() throws IOException {
         checkJaerFolder();
-        if (!Files.isRegularFile(jarsDir.resolve(PLUGIN_JAR_NAME))) {
-            return false;
+        return Files.isRegularFile(jarsDir.resolve(PLUGIN_JAR_NAME)) && listsFilter();
+    }
+
+    /**
+     * Whether the filter is installed, and whether jAER's development launchers would bypass the install:
+     * they run from DIR/build/classes, whose own allowlists (a jAER source tree's) come first on their class path.
+     */
+    public Status status() throws IOException {
+        if (!isInstalled()) {
+            return new Status(Status.Kind.NOT_INSTALLED, jaerHome, jaerVersion(), List.of());
         }
+        List<Path> bypassing = new ArrayList<>();
+        for (String name : ALLOWLISTS) {
+            Path list = jaerHome.resolve("build").resolve("classes").resolve(name);
+            if (Files.isRegularFile(list) && !Files.readAllLines(list, StandardCharsets.UTF_8).stream()
+                    .map(String::strip).toList().contains(FILTER_CLASS)) {
+                bypassing.add(list);
+            }
+        }
+        return new Status(bypassing.isEmpty() ? Status.Kind.INSTALLED : Status.Kind.INSTALLED_BUT_BYPASSED,
+                jaerHome, jaerVersion(), List.copyOf(bypassing));
+    }
+
+    /** True when both allowlists in jAER.jar list the filter. */
+    private boolean listsFilter() throws IOException {
         try (ZipFile zip = new ZipFile(jaerJar.toFile())) {
             for (String name : ALLOWLISTS) {
                 if (!lines(zip, zip.getEntry(name)).contains(FILTER_CLASS)) {
@@ -314,14 +429,72 @@ public final class JaerInstaller {
     private void checkWritable() throws IOException {
         for (Path p : List.of(jaerJar.getParent(), jaerJar, jarsDir)) {
             if (!writable.test(p)) {
-                throw new InstallException("read-only jAER install: cannot write " + p
-                        + "; run as the user who owns the jAER folder, or install into a copy of it");
+                throw notWritable(p, "Nothing was changed");
             }
         }
     }
 
+    /** The not-writable case (Program Files on Windows, a system folder elsewhere), with what to do. */
+    private static InstallException notWritable(Path p, String changed) {
+        return new InstallException("not writable for this user: " + p + ". The jAER folder needs administrator rights: "
+                + "under C:\\Program Files run the command from a prompt opened with \"Run as administrator\"; elsewhere run it "
+                + "as the folder's owner (e.g. with sudo), or install into a copy of jAER in a folder of your own. " + changed);
+    }
+
+    /** Replaces {@code target} by {@code written}; a jar jAER holds open or a denied replace is explained. */
+    private void replace(Path written, Path target) throws IOException {
+        try {
+            replacer.replace(written, target);
+        } catch (AccessDeniedException e) {
+            throw new InstallException("cannot replace " + target + ": access denied. Either jAER is running and holds it "
+                    + "open (Windows locks a jar in use): close jAER and run the command again; or the folder needs "
+                    + "administrator rights (under C:\\Program Files: a prompt opened with \"Run as administrator\"; elsewhere "
+                    + "the folder's owner, e.g. sudo), or install into a copy of jAER in a folder of your own. "
+                    + target.getFileName() + " was not changed");
+        } catch (FileSystemException e) {
+            String reason = String.valueOf(e.getReason());
+            if (reason.contains("another process") || reason.toLowerCase(java.util.Locale.ROOT).contains("lock")) {
+                throw new InstallException("cannot replace " + target + ": it is in use (" + reason + "). jAER is probably "
+                        + "running: close jAER (and any other program that has the file open) and run the command again. "
+                        + target.getFileName() + " was not changed");
+            }
+            throw e;
+        }
+    }
+
+    private static void atomicReplace(Path written, Path target) throws IOException {
+        Files.move(written, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+    }
+
+    /**
+     * Gives {@code file} the POSIX permissions, owner and group of {@code model} (a fresh temporary file is
+     * 0600 and owned by whoever runs the installer). An owner that cannot be kept (only root gives files
+     * away) is said in {@code actions}. Without POSIX attributes (Windows) the folder's inherited ACL applies.
+     */
+    private static void keepAccess(Path model, Path file, List<String> actions) throws IOException {
+        PosixFileAttributeView from = Files.getFileAttributeView(model, PosixFileAttributeView.class);
+        PosixFileAttributeView to = Files.getFileAttributeView(file, PosixFileAttributeView.class);
+        if (from == null || to == null) {
+            return;
+        }
+        PosixFileAttributes a = from.readAttributes();
+        PosixFileAttributes b = to.readAttributes();
+        try {
+            if (!a.owner().equals(b.owner())) {
+                to.setOwner(a.owner());
+            }
+            if (!a.group().equals(b.group())) {
+                to.setGroup(a.group());
+            }
+        } catch (FileSystemException e) {
+            actions.add("could not keep the owner " + a.owner().getName() + ":" + a.group().getName() + " of " + model
+                    + " for " + file.getFileName() + " (" + e.getReason() + "); its permissions are kept");
+        }
+        to.setPermissions(a.permissions()); // after the owner: changing the owner may clear set-id bits
+    }
+
     /** Adds (or removes) the class name in both allowlists; returns true when the jar changed. */
-    private boolean rewriteAllowlists(boolean add) throws IOException {
+    private boolean rewriteAllowlists(boolean add, List<String> actions) throws IOException {
         Map<String, byte[]> replaced = new LinkedHashMap<>();
         try (ZipFile zip = new ZipFile(jaerJar.toFile())) {
             for (String name : ALLOWLISTS) {
@@ -340,12 +513,16 @@ public final class JaerInstaller {
         if (replaced.isEmpty()) {
             return false;
         }
-        Path tmp = Files.createTempFile(jaerJar.getParent(), "jAER.jar.", ".tmp");
+        Path tmp;
+        try {
+            tmp = Files.createTempFile(jaerJar.getParent(), "jAER.jar.", ".tmp");
+        } catch (AccessDeniedException e) {
+            throw notWritable(jaerJar.getParent(), "jAER.jar was not changed");
+        }
         try {
             copyJarReplacing(jaerJar, tmp, replaced);
-            Files.move(tmp, jaerJar, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } catch (AccessDeniedException e) {
-            throw new InstallException("read-only jAER install: cannot replace " + jaerJar + " (" + e.getMessage() + ")");
+            keepAccess(jaerJar, tmp, actions);
+            replace(tmp, jaerJar);
         } finally {
             Files.deleteIfExists(tmp);
         }

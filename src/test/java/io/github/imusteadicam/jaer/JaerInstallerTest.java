@@ -5,13 +5,19 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
+import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.nio.file.attribute.UserPrincipal;
 import java.util.Arrays;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipFile;
@@ -168,9 +174,148 @@ class JaerInstallerTest {
         Path dist = home.resolve("dist").toAbsolutePath().normalize();
         JaerInstaller inst = new JaerInstaller(home, p -> !p.equals(dist));
         JaerInstaller.InstallException e = assertThrows(JaerInstaller.InstallException.class, () -> inst.install(plugin, false));
-        assertTrue(e.getMessage().contains("read-only") && e.getMessage().contains(dist.toString()), e.getMessage());
+        assertTrue(e.getMessage().contains("not writable") && e.getMessage().contains(dist.toString())
+                && e.getMessage().contains("administrator"), e.getMessage());
         assertArrayEquals(originalJar, Files.readAllBytes(home.resolve("dist/jAER.jar")));
         assertFalse(Files.exists(home.resolve("jars/imu-steadicam.jar")));
+    }
+
+    static void assumePosix() {
+        assumeTrue(FileSystems.getDefault().supportedFileAttributeViews().contains("posix"),
+                "skipped: this file system has no POSIX permissions");
+    }
+
+    /** Names of the files in dist/, to check that a refused step leaves no temporary file behind. */
+    private java.util.List<String> distFiles() throws IOException {
+        try (java.util.stream.Stream<Path> s = Files.list(home.resolve("dist"))) {
+            return s.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    @Test
+    void installAndUninstallKeepJaerJarsPermissions() throws IOException {
+        assumePosix();
+        Path jar = home.resolve("dist/jAER.jar");
+        // group-writable, as in a shared installation; rewriting through a temporary file used to leave 0600
+        Files.setPosixFilePermissions(jar, PosixFilePermissions.fromString("rw-rw-r--"));
+        JaerInstaller inst = new JaerInstaller(home);
+        inst.install(plugin, false);
+        assertTrue(inst.isInstalled());
+        assertEquals("rw-rw-r--", PosixFilePermissions.toString(Files.getPosixFilePermissions(jar)));
+        inst.uninstall();
+        assertEquals("rw-rw-r--", PosixFilePermissions.toString(Files.getPosixFilePermissions(jar)));
+    }
+
+    @Test
+    void installKeepsJaerJarsOwner() throws IOException {
+        assumePosix();
+        Path jar = home.resolve("dist/jAER.jar");
+        UserPrincipal other;
+        try {
+            other = FileSystems.getDefault().getUserPrincipalLookupService().lookupPrincipalByName("nobody");
+            Files.setOwner(jar, other);
+        } catch (IOException | UnsupportedOperationException e) {
+            assumeTrue(false, "skipped: cannot give jAER.jar to another user here (" + e + ")");
+            return;
+        }
+        new JaerInstaller(home).install(plugin, false);
+        assertEquals(other, Files.getOwner(jar));
+    }
+
+    @Test
+    void reinstallAfterAJaerUpdateRefreshesTheBackupSoUninstallRestoresTheUpdatedJar() throws IOException {
+        JaerInstaller inst = new JaerInstaller(home);
+        inst.install(plugin, false);
+        Path jar = home.resolve("dist/jAER.jar");
+        // the update replaces jAER.jar (and with it the allowlist entry); the docs say: install again
+        writeJar(jar, new String[][] {
+            {JaerInstaller.ALLOWLISTS.get(0), "net.sf.jaer.New\n"},
+            {JaerInstaller.ALLOWLISTS.get(1), "net.sf.jaer.New\n"},
+        });
+        byte[] updated = Files.readAllBytes(jar);
+        String out = inst.install(plugin, false).toString();
+        assertTrue(out.contains("backed up"), out);
+        assertArrayEquals(updated, Files.readAllBytes(home.resolve("dist/" + JaerInstaller.BACKUP_NAME)));
+        inst.uninstall();
+        assertArrayEquals(updated, Files.readAllBytes(jar), "uninstall gave back the jar from before the update");
+    }
+
+    @Test
+    void aReinstallWithoutAJaerUpdateKeepsTheOriginalBackup() throws IOException {
+        JaerInstaller inst = new JaerInstaller(home);
+        inst.install(plugin, false);
+        String out = inst.install(plugin, false).toString();
+        assertFalse(out.contains("backed up"), out);
+        inst.uninstall();
+        assertArrayEquals(originalJar, Files.readAllBytes(home.resolve("dist/jAER.jar")));
+    }
+
+    @Test
+    void aLockedJaerJarIsExplainedAndLeftAsItWas() throws IOException {
+        Path jar = home.resolve("dist/jAER.jar").toAbsolutePath().normalize();
+        // what Windows reports when jAER (running) holds the jar open
+        JaerInstaller inst = new JaerInstaller(home, Files::isWritable, (from, to) -> {
+            if (to.equals(jar)) {
+                throw new FileSystemException(from.toString(), to.toString(),
+                        "The process cannot access the file because it is being used by another process");
+            }
+            java.nio.file.Files.move(from, to, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        });
+        java.util.List<String> before = distFiles();
+        JaerInstaller.InstallException e = assertThrows(JaerInstaller.InstallException.class, () -> inst.install(plugin, false));
+        assertTrue(e.getMessage().contains(jar.toString()) && e.getMessage().contains("in use")
+                && e.getMessage().contains("close jAER"), e.getMessage());
+        assertArrayEquals(originalJar, Files.readAllBytes(jar));
+        assertFalse(Files.exists(home.resolve("jars/imu-steadicam.jar")), "nothing installed half-way");
+        java.util.List<String> after = new java.util.ArrayList<>(distFiles());
+        after.remove(JaerInstaller.BACKUP_NAME);
+        assertEquals(before, after, "no temporary file left in dist/");
+    }
+
+    @Test
+    void accessDeniedWhileReplacingTheJarNamesBothCausesAndWhatToDo() throws IOException {
+        // Windows: Files.isWritable says yes under Program Files, the replace is then denied
+        JaerInstaller inst = new JaerInstaller(home, p -> true, (from, to) -> {
+            throw new AccessDeniedException(to.toString());
+        });
+        JaerInstaller.InstallException e = assertThrows(JaerInstaller.InstallException.class, () -> inst.install(plugin, false));
+        String m = e.getMessage();
+        assertTrue(m.contains("jAER.jar") && m.contains("administrator") && m.contains("close jAER"), m);
+        assertArrayEquals(originalJar, Files.readAllBytes(home.resolve("dist/jAER.jar")));
+    }
+
+    @Test
+    void aReadOnlyDirectoryIsRefusedWithWhatToDo() throws IOException {
+        assumePosix();
+        Path dist = home.resolve("dist");
+        Files.setPosixFilePermissions(dist, PosixFilePermissions.fromString("r-xr-xr-x"));
+        try {
+            assumeTrue(!Files.isWritable(dist), "skipped: this user (root?) may write a read-only directory");
+            JaerInstaller.InstallException e = assertThrows(JaerInstaller.InstallException.class,
+                    () -> new JaerInstaller(home).install(plugin, false));
+            assertTrue(e.getMessage().contains("not writable") && e.getMessage().contains("administrator"), e.getMessage());
+            assertArrayEquals(originalJar, Files.readAllBytes(home.resolve("dist/jAER.jar")));
+        } finally {
+            Files.setPosixFilePermissions(dist, PosixFilePermissions.fromString("rwxr-xr-x"));
+        }
+    }
+
+    @Test
+    void statusSaysWhenJaersDevelopmentLaunchersBypassTheAllowlist() throws IOException {
+        JaerInstaller inst = new JaerInstaller(home);
+        inst.install(plugin, false);
+        assertEquals(JaerInstaller.Status.Kind.INSTALLED, inst.status().kind());
+        // a jAER source tree: its development launchers put build/classes (with its own allowlists) first
+        for (String list : JaerInstaller.ALLOWLISTS) {
+            Path f = home.resolve("build/classes").resolve(list);
+            Files.createDirectories(f.getParent());
+            Files.writeString(f, "net.sf.jaer.eventprocessing.filter.Steadicam\n");
+        }
+        JaerInstaller.Status s = inst.status();
+        assertEquals(JaerInstaller.Status.Kind.INSTALLED_BUT_BYPASSED, s.kind());
+        assertTrue(s.toString().contains("build" + java.io.File.separator + "classes") && s.toString().contains("run-jaer-fast"),
+                s.toString());
+        assertTrue(inst.install(plugin, false).toString().contains("build" + java.io.File.separator + "classes"));
     }
 
     @Test
