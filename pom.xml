@@ -35,6 +35,9 @@
     <gson.version>2.13.2</gson.version>
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
     <surefire.version>3.5.2</surefire.version>
+    <!-- the short fuzz of all targets in verify (with the JVM start, at most 2 min: docs/fuzzing.md) -->
+    <fuzz.maxDuration>30s</fuzz.maxDuration>
+    <fuzz.skip>false</fuzz.skip>
     <!-- Packages of the jAER compile-time stand-in (src/jaer-api/java); never allowed into a jar. -->
     <jaer.standin.dir>${project.basedir}/src/jaer-api/java</jaer.standin.dir>
     <!-- X display number used when -Djaer.home=... is given and DISPLAY is unset (Xvfb is started on it). -->
@@ -159,6 +162,26 @@
           <trimStackTrace>false</trimStackTrace>
           <argLine>-Xmx2g ${test.prefsArg}</argLine>
         </configuration>
+        <!-- A short fuzz of every fuzz target (docs/fuzzing.md), in verify only: JAZZER_FUZZ=1 on
+             AllFuzzTargetsFuzzTest (all targets behind one: Jazzer fuzzes one target per JVM) for
+             fuzz.maxDuration, heap capped as in the long campaign. A finding fails the build; Jazzer writes
+             its input as crash-* into src/test/resources/.../AllFuzzTargetsFuzzTestInputs/anyTarget/, where
+             every later test run replays it. -Dfuzz.skip=true leaves it out. -->
+        <executions>
+          <execution>
+            <id>fuzz-all-targets</id>
+            <phase>integration-test</phase>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <skip>${fuzz.skip}</skip>
+              <test>AllFuzzTargetsFuzzTest</test>
+              <argLine>-Xmx256m ${test.prefsArg}</argLine>
+              <environmentVariables><JAZZER_FUZZ>1</JAZZER_FUZZ></environmentVariables>
+              <systemPropertyVariables><jazzer.max_duration>${fuzz.maxDuration}</jazzer.max_duration></systemPropertyVariables>
+              <reportsDirectory>${project.build.directory}/fuzz-reports</reportsDirectory>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
