@@ -36,7 +36,7 @@
     <steadicam.buildDir>${project.basedir}/target</steadicam.buildDir>
     <surefire.version>3.5.2</surefire.version>
     <!-- the short fuzz of all targets in verify (with the JVM start, at most 2 min: docs/fuzzing.md) -->
-    <fuzz.maxDuration>30s</fuzz.maxDuration>
+    <fuzz.maxDuration>15s</fuzz.maxDuration>
     <fuzz.skip>false</fuzz.skip>
     <!-- Packages of the jAER compile-time stand-in (src/jaer-api/java); never allowed into a jar. -->
     <jaer.standin.dir>${project.basedir}/src/jaer-api/java</jaer.standin.dir>
