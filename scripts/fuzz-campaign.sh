@@ -43,7 +43,7 @@ for t in "${TARGETS[@]}"; do
   secs=$(( $(date +%s) - start ))
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   peak=$(grep -o 'stat::peak_rss_mb: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  line="$t: exit $rc, $runs inputs in $secs s, peak RSS ${peak} MB, corpus $(ls "$corpus" | wc -l) files, findings $(ls target/fuzz-findings | grep -c "^$cls-$m-" || true)"
+  line="$t: exit $rc, $runs inputs in $secs s, peak RSS ${peak} MB, corpus $(ls "$corpus" | wc -l) files, findings $(ls target/fuzz-findings | grep -cE "^$cls-$m-(crash|timeout|oom|leak)-" || true), slow inputs (over 10 s, not findings) $(ls target/fuzz-findings | grep -c "^$cls-$m-slow-unit-" || true)"
   echo "$line" | tee -a target/fuzz-campaign.txt
   [ $rc -eq 0 ] || status=1
 done
