@@ -229,7 +229,8 @@ public final class ChunkStabilizer {
         }
     }
 
-    private static void append(RecordingChunk dst, RecordingChunk src) {
+    /** Appends all of {@code src}'s records to {@code dst}. */
+    static void append(RecordingChunk dst, RecordingChunk src) {
         copyEvents(src.events, 0, src.events.size, dst.events);
         copyImu(src.imu, 0, src.imu.size, dst.imu);
         dst.passThrough.addAll(src.passThrough);

@@ -71,6 +71,21 @@ public final class FileStabilization {
 
     public static StabilizationSummary run(Path in, Path out, Settings s)
             throws IOException, StabilizationRefusedException {
+        return run(in, out, s, 1);
+    }
+
+    /**
+     * As {@link #run(Path, Path, Settings)}, one of {@code filesInFlight} files stabilized at the same
+     * time: reading and writing get threads of their own when the cores allow it ({@link ChunkPipeline#worthIt}).
+     */
+    public static StabilizationSummary run(Path in, Path out, Settings s, int filesInFlight)
+            throws IOException, StabilizationRefusedException {
+        return run(in, out, s, ChunkPipeline.worthIt(Runtime.getRuntime().availableProcessors(), filesInFlight));
+    }
+
+    /** As {@link #run(Path, Path, Settings)}, through a {@link ChunkPipeline} or on this thread alone. */
+    static StabilizationSummary run(Path in, Path out, Settings s, boolean pipelined)
+            throws IOException, StabilizationRefusedException {
         long start = System.nanoTime();
         List<String> notes = new ArrayList<>();
         String inFormat = RecordingFiles.detectFormat(in);
@@ -100,7 +115,8 @@ public final class FileStabilization {
         }
         Path temp = OutputFiles.createTemp(out, notes);
         try {
-            StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start);
+            StabilizationSummary summary = stabilize(in, temp, out, inFormat, outFormat, inBytes, config, s, notes, start,
+                    pipelined);
             OutputFiles.commit(temp, out);
             return summary;
         } catch (IOException | StabilizationRefusedException | RuntimeException | Error e) {
@@ -156,7 +172,7 @@ public final class FileStabilization {
     }
 
     private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, String outFormat,
-            long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start)
+            long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start, boolean pipelined)
             throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
         // compacts the chunks (about 2 ns per event) nor sets their flags (a quarter of the warp on a
@@ -165,13 +181,13 @@ public final class FileStabilization {
         ChunkStabilizer feeder = new ChunkStabilizer(st, s.holdBack());
         TimeCrop crop = s.cropUs() == null ? null : new TimeCrop(s.cropUs()[0], s.cropUs()[1]);
         feeder.setFlagOffArray(false);
-        RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
-        long readNs = 0;
         long warpNs = 0;
-        // warp, write: added to by writeAll
-        long[] timing = new long[2];
+        // warp: added to by writeAll
+        long[] timing = new long[1];
         long passThrough = 0;
         long skipped;
+        long readNs;
+        long writeNs;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
             Provenance made = s.provenance() == null ? new Provenance() : s.provenance().forFile(in, r.info(), config);
             RecordingWriter w;
@@ -180,15 +196,15 @@ public final class FileStabilization {
             } catch (IOException e) {
                 throw OutputFiles.outputFailure(out, e);
             }
+            long closeNs = 0;
+            ChunkFlow flow = pipelined ? new ChunkPipeline(r, w, out) : ChunkFlow.direct(r, w, out);
             try {
                 while (true) {
-                    long t0 = System.nanoTime();
-                    boolean more = r.read(chunk);
-                    long t1 = System.nanoTime();
-                    readNs += t1 - t0;
-                    if (!more) {
+                    RecordingChunk chunk = flow.read();
+                    if (chunk == null) {
                         break;
                     }
+                    long t1 = System.nanoTime();
                     if (crop != null) {
                         crop.see(chunk);
                     }
@@ -196,25 +212,29 @@ public final class FileStabilization {
                     feeder.process(chunk);
                     long t2 = System.nanoTime();
                     warpNs += t2 - t1;
-                    passThrough += writeAll(feeder, w, timing, crop, config, out);
+                    passThrough += writeAll(feeder, flow, timing, crop, config);
                     if (s.progressBytes() != null) {
-                        s.progressBytes().accept(r.position());
+                        s.progressBytes().accept(flow.position());
                     }
                     if (last) {
                         break;
                     }
                 }
                 feeder.flush();
-                passThrough += writeAll(feeder, w, timing, crop, config, out);
+                passThrough += writeAll(feeder, flow, timing, crop, config);
+                flow.finish();
             } finally {
+                flow.close();
                 long t = System.nanoTime();
                 try {
                     w.close();
                 } catch (IOException e) {
                     throw OutputFiles.outputFailure(out, e);
                 }
-                timing[1] += System.nanoTime() - t;
+                closeNs = System.nanoTime() - t;
             }
+            readNs = flow.readNs();
+            writeNs = flow.writeNs() + closeNs;
             skipped = w.skippedPassThrough();
             notes.addAll(r.notes());
         }
@@ -244,12 +264,12 @@ public final class FileStabilization {
             notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
         }
         return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
-                readNs, warpNs + timing[0], timing[1], System.nanoTime() - start, notes);
+                readNs, warpNs + timing[0], writeNs, System.nanoTime() - start, notes);
     }
 
-    /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times into {warp, write}. */
-    private static int writeAll(ChunkStabilizer feeder, RecordingWriter w, long[] timing, TimeCrop crop,
-            StabilizerConfig config, Path out) throws IOException {
+    /** Warps and writes the chunks the feeder has ready; returns their pass-through records; times the warp into {@code timing[0]}. */
+    private static int writeAll(ChunkStabilizer feeder, ChunkFlow flow, long[] timing, TimeCrop crop,
+            StabilizerConfig config) throws IOException {
         int passThrough = 0;
         while (true) {
             long t0 = System.nanoTime();
@@ -263,12 +283,7 @@ public final class FileStabilization {
                 crop.apply(done, config.camera().widthPx(), config.camera().heightPx());
             }
             passThrough += done.passThrough.size();
-            try {
-                w.write(done);
-            } catch (IOException e) {
-                throw OutputFiles.outputFailure(out, e);
-            }
-            timing[1] += System.nanoTime() - t1;
+            flow.write(done);
         }
     }
 

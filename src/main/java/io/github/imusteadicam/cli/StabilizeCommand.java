@@ -133,7 +133,8 @@ public final class StabilizeCommand implements Callable<Integer> {
         List<StabilizationSummary> done = new ArrayList<>();
         int failures = 0;
         long start = System.nanoTime();
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, inputs.size()));
+        int inFlight = Math.min(jobs, inputs.size());
+        ExecutorService pool = Executors.newFixedThreadPool(inFlight);
         try (ProgressBar bar = new ProgressBar(err, sizes, showBar)) {
             List<Future<StabilizationSummary>> futures = new ArrayList<>();
             for (int i = 0; i < inputs.size(); i++) {
@@ -141,7 +142,7 @@ public final class StabilizeCommand implements Callable<Integer> {
                 FileStabilization.Settings s = new FileStabilization.Settings(format, info -> configFor(inputs.get(k), info), segment,
                         passThroughWithoutImu, holdBack, bytes -> bar.update(k, bytes), repair.readerOptions(),
                         autoCalibration, provenance, cropUs());
-                futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s)));
+                futures.add(pool.submit(() -> FileStabilization.run(inputs.get(k), outputs.get(k), s, inFlight)));
             }
             for (int i = 0; i < futures.size(); i++) {
                 try {
