@@ -499,57 +499,55 @@ final class PacketStabilizer {
         EventPacket<? extends BasicEvent> out = outputFor.apply(in);
         OutputEventIterator oi = out.outputIterator();
         held.beginRehold(in);
+        final Object[] heldEl = h > 0 ? held.elements() : null;
         if (unwarpHeld) {
             for (int j = 0; j < h; j++) {
-                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), held.event(j));
+                HeldEvents.moveTo(out, oi, heldEl, j);
                 eventsOut++;
             }
         }
         int ri = 0;
         int qi = 0;
         while (ri < r && source[ri] < 0) {
-            release(oi, held.event(-1 - source[ri]), ri, warp);
+            release(out, oi, heldEl, -1 - source[ri], ri, warp);
             ri++;
         }
         while (qi < q && keepSource[qi] < 0) {
-            held.rehold(held.event(-1 - keepSource[qi]), keepTsUs[qi]);
+            held.rehold(heldEl, -1 - keepSource[qi], keepTsUs[qi]);
             qi++;
         }
-        final BasicEvent[] el = in.getElementData();
+        final Object[] el = in.getElementData();
         final int size = in.getSize();
         for (int i = 0; i < size; i++) {
-            BasicEvent e = el[i];
-            if (e.isFilteredOut()) {
+            if (((BasicEvent) el[i]).isFilteredOut()) {
                 continue;
             }
             if (ri < r && source[ri] == i) {
-                release(oi, e, ri, warp);
+                release(out, oi, el, i, ri, warp);
                 ri++;
             } else if (qi < q && keepSource[qi] == i) {
-                held.rehold(e, keepTsUs[qi]);
+                held.rehold(el, i, keepTsUs[qi]);
                 qi++;
             } else {
-                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), e); // legacy IMU/APS events go straight on
+                HeldEvents.moveTo(out, oi, el, i); // legacy IMU/APS events go straight on
             }
         }
         held.endRehold();
         return out;
     }
 
-    private void release(OutputEventIterator oi, BasicEvent src, int k, boolean warped) {
+    /** Moves {@code origin[index]} to the output, at the warped pixel of batch entry {@code k} (or flagged, or dropped). */
+    private void release(EventPacket out, OutputEventIterator oi, Object[] origin, int index, int k, boolean warped) {
         if (batch.flags[k] != 0) {
             if (offArrayPolicy == OffArrayPolicy.DROP) {
                 offArrayDropped++;
                 return;
             }
-            BasicEvent d = (BasicEvent) oi.nextOutput();
-            HeldEvents.copyEvent(d, src);
-            d.setFilteredOut(true);
+            HeldEvents.moveTo(out, oi, origin, index).setFilteredOut(true);
             offArrayFlagged++;
             return;
         }
-        BasicEvent d = (BasicEvent) oi.nextOutput();
-        HeldEvents.copyEvent(d, src);
+        BasicEvent d = HeldEvents.moveTo(out, oi, origin, index);
         eventsOut++;
         if (!warped) {
             return;

@@ -112,6 +112,51 @@ class ImuSteadicamPoliciesTest {
         assertEquals(f.flagged, drop.engine().offArrayDropped);
     }
 
+    /**
+     * BUFFER moves events between the input, its held store and its output by swapping objects: a source
+     * that refills one input packet for every slice (as jAER's player does) must get the same output as
+     * one that brings a new packet each time, and no output event may be an object of the input packet.
+     */
+    @Test
+    void bufferedEventsSurviveTheReuseOfTheInputPacket() {
+        SimJaerPackets sp = panningPackets(240, 180, 100_000, true);
+        ImuSteadicam fresh = filter(OffArrayPolicy.FLAG);
+        fresh.setLateEvents(LateEventPolicy.BUFFER);
+        Result expected = FilterRuns.runFilter(fresh, chip, sp, Order.IMU_AFTER, 1);
+
+        ImuSteadicam reused = filter(OffArrayPolicy.FLAG);
+        reused.setLateEvents(LateEventPolicy.BUFFER);
+        net.sf.jaer.eventprocessing.FilterChain chain = new net.sf.jaer.eventprocessing.FilterChain(chip);
+        chain.add(reused);
+        reused.setFilterEnabled(true);
+        net.sf.jaer.event.EventPacket<net.sf.jaer.event.PolarityEvent> in =
+                new net.sf.jaer.event.EventPacket<>(net.sf.jaer.event.PolarityEvent.class);
+        Result got = new Result();
+        for (int s = 0; s < sp.slices.size(); s++) {
+            net.sf.jaer.event.EventPacket<net.sf.jaer.event.PolarityEvent> src = sp.polarityPacket(s, chip);
+            net.sf.jaer.event.OutputEventIterator<net.sf.jaer.event.PolarityEvent> it = in.outputIterator();
+            for (int i = 0; i < src.getSize(); i++) {
+                it.nextOutput().copyFrom(src.getEvent(i));
+            }
+            net.sf.jaer.event.PacketBundle b = new net.sf.jaer.event.PacketBundle();
+            b.add(in);
+            b.add(sp.slices.get(s).imu);
+            net.sf.jaer.event.EventPacket<? extends net.sf.jaer.event.BasicEvent> res = chain.filterBundle(b).getFirstPolarityPacket();
+            if (res == null) {
+                continue; // as FilterRuns: nothing came out of this slice
+            }
+            java.util.Set<Object> inputObjects = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+            inputObjects.addAll(java.util.Arrays.asList(in.getElementData()));
+            for (int i = 0; i < res.getSize(); i++) {
+                assertFalse(inputObjects.contains(res.getEvent(i)), "slice " + s + ": output event " + i + " is an input object");
+            }
+            FilterRuns.collect(res, got);
+        }
+        assertTrue(reused.engine().heldEvents() > 0, "events were held across slices");
+        assertTrue(expected.events.size() > 10_000, "events came out: " + expected.events.size());
+        assertEquals(expected.events, got.events);
+    }
+
     @Test
     void withoutImuEventsPassUnchangedAndTheFilterSaysWhyOnce() {
         List<String> warnings = new ArrayList<>();
