@@ -1,6 +1,7 @@
 package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.HoldBack;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.RecordingChunk;
@@ -15,8 +16,9 @@ import java.util.List;
  * to that time, which keeps every output stream in time order across chunks. Held records that the
  * next chunk's IMU covers are returned as a chunk of their own before it (no copy of the chunk).
  *
- * <p>Bounded memory: at most {@code maxHeldEvents} events (and the pass-through records beside them)
- * are held; when more would be, or before the first IMU sample, nothing is held back.
+ * <p>The rule and the cap are {@link HoldBack}'s, shared with the jAER filter: at most
+ * {@code maxHeldEvents} events (and the pass-through records beside them) are held, the oldest beyond
+ * that go on; before the first IMU sample nothing is held back.
  */
 public final class ChunkStabilizer {
     /** Called after every IMU sample fed, for plots of the applied transform. */
@@ -31,8 +33,6 @@ public final class ChunkStabilizer {
     public interface BeforeWarp {
         void beforeWarp(EventBatch events, Stabilizer stabilizer);
     }
-
-    public static final int DEFAULT_MAX_HELD_EVENTS = 1 << 18;
 
     private final Stabilizer stabilizer;
     private final boolean holdBack;
@@ -50,7 +50,7 @@ public final class ChunkStabilizer {
     private final List<RecordingChunk.PassThrough> keep = new ArrayList<>();
 
     public ChunkStabilizer(Stabilizer stabilizer, boolean holdBack) {
-        this(stabilizer, holdBack, DEFAULT_MAX_HELD_EVENTS);
+        this(stabilizer, holdBack, HoldBack.MAX_HELD_EVENTS);
     }
 
     public ChunkStabilizer(Stabilizer stabilizer, boolean holdBack, int maxHeldEvents) {
@@ -112,8 +112,8 @@ public final class ChunkStabilizer {
                 work = merged;
             }
         }
-        if (cut != Long.MAX_VALUE && countAfter(work.events, cut) > maxHeldEvents) {
-            cut = Long.MAX_VALUE;
+        if (cut != Long.MAX_VALUE) {
+            cut = HoldBack.waitFromUs(work.events.timestampUs, work.events.size, cut, maxHeldEvents);
         }
         if (cut != Long.MAX_VALUE) {
             splitAfter(work, cut, held);
@@ -196,7 +196,7 @@ public final class ChunkStabilizer {
      */
     private static int countAfter(EventBatch b, long cut) {
         int k = b.size;
-        while (k > 0 && b.timestampUs[k - 1] >= cut) {
+        while (k > 0 && HoldBack.waits(b.timestampUs[k - 1], cut)) {
             k--;
         }
         return b.size - k;

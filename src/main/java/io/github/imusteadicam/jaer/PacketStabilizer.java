@@ -2,6 +2,7 @@ package io.github.imusteadicam.jaer;
 
 import eu.seebetter.ini.chips.davis.imu.IMUSample;
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.HoldBack;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.warp.ConstantWarp;
 import io.github.imusteadicam.core.warp.OffArrayPolicy;
@@ -32,8 +33,6 @@ final class PacketStabilizer {
     static final int EVENT_JUMP_US = 100_000;
     /** IMU packets are re-delivered by AEDAT-4 playback (tens of ms back): only 1 s back is a jump. */
     static final int IMU_JUMP_US = 1_000_000;
-    /** Bound of the BUFFER policy's memory: the oldest held events go out beyond this count. */
-    static final int MAX_HELD_EVENTS = 1 << 20;
 
     private final Stabilizer stabilizer;
     /** The CalibrateFromMotion in progress, fed with the packets' raw events and IMU; null when none runs. */
@@ -464,7 +463,7 @@ final class PacketStabilizer {
         }
         long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
         long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
-        int forced = m - MAX_HELD_EVENTS;
+        int forced = m - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on
         if (keepTsUs.length < m) {
             keepTsUs = new long[Math.max(m, keepTsUs.length * 2)];
             keepSource = new int[keepTsUs.length];
@@ -475,7 +474,7 @@ final class PacketStabilizer {
         final int[] xs = batch.xPx;
         final int[] ys = batch.yPx;
         for (int k = 0; k < m; k++) {
-            if (k < forced || ts[k] <= untilUs) {
+            if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
                 ts[r] = ts[k];
                 xs[r] = xs[k];
                 ys[r] = ys[k];
