@@ -11,9 +11,7 @@ import net.sf.jaer.event.PolarityEvent;
  * Events held back by the BUFFER late-event policy until the IMU covering them has arrived: copies of
  * the jAER events (all their fields, so polarity, type, timestamp and address survive) in a packet of
  * the input's own class, with their unwrapped timestamps. Two packets are used in turn: the events
- * kept from one slice move from the current store into the other. Events move between the input, the
- * stores and the output by swapping objects, not by copying their fields (the copies were most of
- * the BUFFER policy's cost).
+ * kept from one slice are copied from the current store into the other.
  */
 @SuppressWarnings({"rawtypes", "unchecked"})
 final class HeldEvents {
@@ -58,18 +56,12 @@ final class HeldEvents {
         spareSize = 0;
     }
 
-    /** Moves the event at {@code origin[index]} (the input's or the held events' array) to the kept ones. */
-    void rehold(Object[] origin, int index, long timestampUs) {
-        moveTo(spare, spareOut, origin, index);
+    void rehold(BasicEvent e, long timestampUs) {
+        copyEvent((BasicEvent) spareOut.nextOutput(), e);
         if (spareSize == spareTsUs.length) {
             spareTsUs = Arrays.copyOf(spareTsUs, spareSize * 2);
         }
         spareTsUs[spareSize++] = timestampUs;
-    }
-
-    /** The held events' objects, for {@link #moveTo} (index h is {@link #event}(h) until it is moved). */
-    Object[] elements() {
-        return store.getElementData();
     }
 
     /** The collected events become the held ones. */
@@ -92,27 +84,6 @@ final class HeldEvents {
         if (store != null) {
             store.clear();
         }
-    }
-
-    /**
-     * Puts the event at {@code origin[index]} into {@code out}'s next slot and returns it there: the two
-     * objects swap places when they are of one class (no field is copied, and every array keeps objects
-     * of its own), else the fields are copied.
-     */
-    static BasicEvent moveTo(EventPacket out, OutputEventIterator oi, Object[] origin, int index) {
-        BasicEvent slot = (BasicEvent) oi.nextOutput();
-        BasicEvent src = (BasicEvent) origin[index];
-        if (slot.getClass() == src.getClass()) {
-            Object[] el = out.getElementData();
-            int k = out.getSize() - 1;
-            if (k >= 0 && el[k] == slot) {
-                el[k] = src;
-                origin[index] = slot;
-                return src;
-            }
-        }
-        copyEvent(slot, src);
-        return slot;
     }
 
     /**

@@ -498,55 +498,57 @@ final class PacketStabilizer {
         EventPacket<? extends BasicEvent> out = outputFor.apply(in);
         OutputEventIterator oi = out.outputIterator();
         held.beginRehold(in);
-        final Object[] heldEl = h > 0 ? held.elements() : null;
         if (unwarpHeld) {
             for (int j = 0; j < h; j++) {
-                HeldEvents.moveTo(out, oi, heldEl, j);
+                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), held.event(j));
                 eventsOut++;
             }
         }
         int ri = 0;
         int qi = 0;
         while (ri < r && source[ri] < 0) {
-            release(out, oi, heldEl, -1 - source[ri], ri, warp);
+            release(oi, held.event(-1 - source[ri]), ri, warp);
             ri++;
         }
         while (qi < q && keepSource[qi] < 0) {
-            held.rehold(heldEl, -1 - keepSource[qi], keepTsUs[qi]);
+            held.rehold(held.event(-1 - keepSource[qi]), keepTsUs[qi]);
             qi++;
         }
-        final Object[] el = in.getElementData();
+        final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
         for (int i = 0; i < size; i++) {
-            if (((BasicEvent) el[i]).isFilteredOut()) {
+            BasicEvent e = el[i];
+            if (e.isFilteredOut()) {
                 continue;
             }
             if (ri < r && source[ri] == i) {
-                release(out, oi, el, i, ri, warp);
+                release(oi, e, ri, warp);
                 ri++;
             } else if (qi < q && keepSource[qi] == i) {
-                held.rehold(el, i, keepTsUs[qi]);
+                held.rehold(e, keepTsUs[qi]);
                 qi++;
             } else {
-                HeldEvents.moveTo(out, oi, el, i); // legacy IMU/APS events go straight on
+                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), e); // legacy IMU/APS events go straight on
             }
         }
         held.endRehold();
         return out;
     }
 
-    /** Moves {@code origin[index]} to the output, at the warped pixel of batch entry {@code k} (or flagged, or dropped). */
-    private void release(EventPacket out, OutputEventIterator oi, Object[] origin, int index, int k, boolean warped) {
+    private void release(OutputEventIterator oi, BasicEvent src, int k, boolean warped) {
         if (batch.flags[k] != 0) {
             if (offArrayPolicy == OffArrayPolicy.DROP) {
                 offArrayDropped++;
                 return;
             }
-            HeldEvents.moveTo(out, oi, origin, index).setFilteredOut(true);
+            BasicEvent d = (BasicEvent) oi.nextOutput();
+            HeldEvents.copyEvent(d, src);
+            d.setFilteredOut(true);
             offArrayFlagged++;
             return;
         }
-        BasicEvent d = HeldEvents.moveTo(out, oi, origin, index);
+        BasicEvent d = (BasicEvent) oi.nextOutput();
+        HeldEvents.copyEvent(d, src);
         eventsOut++;
         if (!warped) {
             return;

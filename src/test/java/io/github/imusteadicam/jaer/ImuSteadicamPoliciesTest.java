@@ -113,9 +113,9 @@ class ImuSteadicamPoliciesTest {
     }
 
     /**
-     * BUFFER moves events between the input, its held store and its output by swapping objects: a source
-     * that refills one input packet for every slice (as jAER's player does) must get the same output as
-     * one that brings a new packet each time, and no output event may be an object of the input packet.
+     * BUFFER keeps events of one packet for the next: a source that refills one input packet for every
+     * slice (as jAER's player does) must get the same output as one that brings a new packet each time,
+     * and no output event may be an object of the input packet.
      */
     @Test
     void bufferedEventsSurviveTheReuseOfTheInputPacket() {
