@@ -49,8 +49,6 @@ final class PacketStabilizer {
     private int[] source = new int[1 << 16];
     /** Raw event times of the events in {@link #batch} before they are unwrapped. */
     private int[] rawUs = new int[1 << 16];
-    private long[] keepTsUs = new long[1 << 10];
-    private int[] keepSource = new int[1 << 10];
 
     private int sizeYm1;
     private EventExtractor2D extractor;
@@ -423,33 +421,24 @@ final class PacketStabilizer {
 
     /**
      * BUFFER policy (or a flush after switching back to EXTRAPOLATE): held events plus this packet's
-     * are released when the IMU covers them (or they are older than the bound), warped, and written
-     * to the output packet; the others are held for the next packet.
+     * are released when the IMU covers them (or they are older than the bound), warped straight into
+     * the output packet piece by piece (as {@link #inPlace} does), and the others are held for the next
+     * packet. Each released event is copied once, from where it lies into its output event.
      */
     private EventPacket<? extends BasicEvent> buffered(EventPacket<? extends BasicEvent> in, boolean legacy,
             Function<EventPacket<? extends BasicEvent>, EventPacket<? extends BasicEvent>> outputFor, boolean flushAll) {
         final int h = held.size();
         final boolean unwarpHeld = held.releaseUnwarpedPending();
-        // candidates: held events first (source -1-j), then the packet's DVS events (source i)
-        batch.ensureCapacity(h);
-        if (source.length < h) {
-            source = Arrays.copyOf(source, Math.max(h, source.length * 2));
+        // candidate times: held events first, then the packet's DVS events (their indices in source)
+        final int hc = unwarpHeld ? 0 : h;
+        batch.ensureCapacity(hc);
+        for (int j = 0; j < hc; j++) {
+            batch.timestampUs[j] = held.timestampUs(j);
         }
-        int m = 0;
-        if (!unwarpHeld) {
-            for (int j = 0; j < h; j++) {
-                BasicEvent e = held.event(j);
-                batch.timestampUs[m] = held.timestampUs(j);
-                batch.xPx[m] = e.x;
-                batch.yPx[m] = sizeYm1 - e.y;
-                source[m] = -1 - j;
-                m++;
-            }
-        }
-        int n = copyIn(in, legacy, m);
+        int n = copyIn(in, legacy, hc);
         eventsIn += n;
         boolean noImu = passThrough(n);
-        m = batch.size;
+        final int m = batch.size;
         if (noImu && h == 0) {
             passedThrough += n;
             eventsOut += n;
@@ -457,43 +446,15 @@ final class PacketStabilizer {
         }
 
         // decide: release when covered by IMU, older than the bound, or beyond the memory bound
+        final long[] ts = batch.timestampUs;
         long newestUs = Long.MIN_VALUE;
         for (int k = 0; k < m; k++) {
-            newestUs = Math.max(newestUs, batch.timestampUs[k]);
+            newestUs = Math.max(newestUs, ts[k]);
         }
         long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
         long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
         int forced = m - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on
-        if (keepTsUs.length < m) {
-            keepTsUs = new long[Math.max(m, keepTsUs.length * 2)];
-            keepSource = new int[keepTsUs.length];
-        }
-        int r = 0;
-        int q = 0;
-        final long[] ts = batch.timestampUs;
-        final int[] xs = batch.xPx;
-        final int[] ys = batch.yPx;
-        for (int k = 0; k < m; k++) {
-            if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
-                ts[r] = ts[k];
-                xs[r] = xs[k];
-                ys[r] = ys[k];
-                source[r] = source[k];
-                r++;
-            } else {
-                keepTsUs[q] = ts[k];
-                keepSource[q] = source[k];
-                q++;
-            }
-        }
-        batch.size = r;
         boolean warp = !noImu && stabilizer.hasImu();
-        if (warp) {
-            stabilizer.warpInPlace(batch);
-        } else {
-            Arrays.fill(batch.flags, 0, r, (byte) 0);
-            passedThrough += r;
-        }
 
         EventPacket<? extends BasicEvent> out = outputFor.apply(in);
         OutputEventIterator oi = out.outputIterator();
@@ -504,39 +465,77 @@ final class PacketStabilizer {
                 eventsOut++;
             }
         }
-        int ri = 0;
-        int qi = 0;
-        while (ri < r && source[ri] < 0) {
-            release(oi, held.event(-1 - source[ri]), ri, warp);
-            ri++;
-        }
-        while (qi < q && keepSource[qi] < 0) {
-            held.rehold(held.event(-1 - keepSource[qi]), keepTsUs[qi]);
-            qi++;
+        piece = null;
+        int released = 0;
+        int k = 0;
+        for (; k < hc; k++) {
+            BasicEvent e = held.event(k);
+            if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
+                release(oi, e, ts[k], warp);
+                released++;
+            } else {
+                held.rehold(e, ts[k]);
+            }
         }
         final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
+        final int[] src = source;
         for (int i = 0; i < size; i++) {
             BasicEvent e = el[i];
             if (e.isFilteredOut()) {
                 continue;
             }
-            if (ri < r && source[ri] == i) {
-                release(oi, e, ri, warp);
-                ri++;
-            } else if (qi < q && keepSource[qi] == i) {
-                held.rehold(e, keepTsUs[qi]);
-                qi++;
+            if (k < m && src[k] == i) {
+                if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
+                    release(oi, e, ts[k], warp);
+                    released++;
+                } else {
+                    held.rehold(e, ts[k]);
+                }
+                k++;
             } else {
                 HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), e); // legacy IMU/APS events go straight on
             }
+        }
+        if (piece != null) {
+            stabilizer.countWarped(pieceEvents, pieceOff);
+            piece = null;
+        }
+        if (!warp) {
+            passedThrough += released;
         }
         held.endRehold();
         return out;
     }
 
-    private void release(OutputEventIterator oi, BasicEvent src, int k, boolean warped) {
-        if (batch.flags[k] != 0) {
+    /** The piece {@link #release} warps with, its bounds and its counts; null between packets. */
+    private ConstantWarp piece;
+    private long pieceStartUs;
+    private long pieceEndUs;
+    private int pieceEvents;
+    private int pieceOff;
+
+    /** Copies src (at unwrapped time t) into the next output event, warped when {@code warp}, per the off-array policy. */
+    private void release(OutputEventIterator oi, BasicEvent src, long t, boolean warp) {
+        if (!warp) {
+            HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), src);
+            eventsOut++;
+            return;
+        }
+        if (piece == null || t < pieceStartUs || t >= pieceEndUs) {
+            if (piece != null) {
+                stabilizer.countWarped(pieceEvents, pieceOff);
+            }
+            piece = stabilizer.selectPiece(t);
+            pieceStartUs = piece.startUs();
+            pieceEndUs = piece.endUs();
+            pieceEvents = 0;
+            pieceOff = 0;
+        }
+        pieceEvents++;
+        int p = piece.map(src.x, sizeYm1 - src.y);
+        if (p == ConstantWarp.OFF_ARRAY) {
+            pieceOff++;
             if (offArrayPolicy == OffArrayPolicy.DROP) {
                 offArrayDropped++;
                 return;
@@ -550,10 +549,7 @@ final class PacketStabilizer {
         BasicEvent d = (BasicEvent) oi.nextOutput();
         HeldEvents.copyEvent(d, src);
         eventsOut++;
-        if (!warped) {
-            return;
-        }
-        moveTo(d, batch.xPx[k], batch.yPx[k], sizeYm1, extractor);
+        moveTo(d, ConstantWarp.xOf(p), ConstantWarp.yOf(p), sizeYm1, extractor);
     }
 
     String summary() {
