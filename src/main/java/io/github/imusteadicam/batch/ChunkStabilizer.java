@@ -1,6 +1,7 @@
 package io.github.imusteadicam.batch;
 
 import io.github.imusteadicam.core.EventBatch;
+import io.github.imusteadicam.core.HoldBack;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.warp.OutputMode;
@@ -16,8 +17,9 @@ import java.util.List;
  * to that time, which keeps every output stream in time order across chunks. Held records that the
  * next chunk's IMU covers are returned as a chunk of their own before it (no copy of the chunk).
  *
- * <p>Bounded memory: at most {@code maxHeldEvents} events (and the pass-through records beside them)
- * are held; when more would be, or before the first IMU sample, nothing is held back.
+ * <p>The rule and the cap are {@link HoldBack}'s, shared with the jAER filter: at most
+ * {@code maxHeldEvents} events (and the pass-through records beside them) are held, the oldest beyond
+ * that go on; before the first IMU sample nothing is held back.
  */
 public final class ChunkStabilizer {
     /** Called after every IMU sample fed, for plots of the applied transform. */
@@ -32,8 +34,6 @@ public final class ChunkStabilizer {
     public interface BeforeWarp {
         void beforeWarp(EventBatch events, Stabilizer stabilizer);
     }
-
-    public static final int DEFAULT_MAX_HELD_EVENTS = 1 << 18;
 
     private final Stabilizer stabilizer;
     private final boolean holdBack;
@@ -52,7 +52,7 @@ public final class ChunkStabilizer {
 
     /** Warps with {@code stabilizer}; {@code outputMode} says what happens to events warped off the array. */
     public ChunkStabilizer(Stabilizer stabilizer, OutputMode outputMode, boolean holdBack) {
-        this(stabilizer, outputMode, holdBack, DEFAULT_MAX_HELD_EVENTS);
+        this(stabilizer, outputMode, holdBack, HoldBack.MAX_HELD_EVENTS);
     }
 
     public ChunkStabilizer(Stabilizer stabilizer, OutputMode outputMode, boolean holdBack, int maxHeldEvents) {
@@ -107,8 +107,8 @@ public final class ChunkStabilizer {
                 work = merged;
             }
         }
-        if (cut != Long.MAX_VALUE && countAfter(work.events, cut) > maxHeldEvents) {
-            cut = Long.MAX_VALUE;
+        if (cut != Long.MAX_VALUE) {
+            cut = HoldBack.waitFromUs(work.events.timestampUs, work.events.size, cut, maxHeldEvents);
         }
         if (cut != Long.MAX_VALUE) {
             splitAfter(work, cut, held);
@@ -187,7 +187,7 @@ public final class ChunkStabilizer {
      */
     private static int countAfter(EventBatch b, long cut) {
         int k = b.size;
-        while (k > 0 && b.timestampUs[k - 1] >= cut) {
+        while (k > 0 && HoldBack.waits(b.timestampUs[k - 1], cut)) {
             k--;
         }
         return b.size - k;
@@ -249,7 +249,8 @@ public final class ChunkStabilizer {
         }
     }
 
-    private static void append(RecordingChunk dst, RecordingChunk src) {
+    /** Appends all of {@code src}'s records to {@code dst}. */
+    static void append(RecordingChunk dst, RecordingChunk src) {
         copyEvents(src.events, 0, src.events.size, dst.events);
         copyImu(src.imu, 0, src.imu.size, dst.imu);
         dst.passThrough.addAll(src.passThrough);
