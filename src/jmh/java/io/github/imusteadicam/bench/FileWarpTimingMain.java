@@ -8,7 +8,7 @@ import io.github.imusteadicam.core.camera.SensorPreset;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.core.kinematics.IntegrationMethod;
-import io.github.imusteadicam.core.warp.OffArrayPolicy;
+import io.github.imusteadicam.core.warp.OutputMode;
 import io.github.imusteadicam.core.warp.WarpModel;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
@@ -62,10 +62,10 @@ public final class FileWarpTimingMain {
         int[] bounds = sliceBounds(all, sliceUs);
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         for (WarpModel model : new WarpModel[] {WarpModel.PAPER, WarpModel.ROTATION}) {
-            Stabilizer st = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0)).setWarpModel(model)
-                    .setIntegration(model == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
-                    .setOffArrayPolicy(OffArrayPolicy.FLAG).setMaxTimingErrorPx(0.1).setAxisMapping(axes)
-                    .setLensDistortion(dvLens ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0) : LensDistortion.NONE));
+            Stabilizer st = new Stabilizer(new StabilizerConfig(SensorPreset.DAVIS240.withLens(6.0)).withWarpModel(model)
+                    .withIntegration(model == WarpModel.PAPER ? IntegrationMethod.PER_AXIS : IntegrationMethod.QUATERNION)
+                    .withMaxTimingErrorPx(0.1).withAxisMapping(axes)
+                    .withLensDistortion(dvLens ? new LensDistortion(-0.35, 0.12, 0.0005, -0.0003, 0) : LensDistortion.NONE));
             st.addImu(imu);
             EventBatch[] work = new EventBatch[bounds.length - 1];
             int[][] srcX = new int[work.length][];
@@ -93,7 +93,7 @@ public final class FileWarpTimingMain {
                 long c0 = mx.getCurrentThreadCpuTime();
                 long w0 = System.nanoTime();
                 for (EventBatch batch : work) {
-                    st.warpInPlace(batch);
+                    st.warpInPlace(batch, OutputMode.FLAG);
                 }
                 long w = System.nanoTime() - w0;
                 long c = mx.getCurrentThreadCpuTime() - c0;
