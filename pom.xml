@@ -219,11 +219,45 @@
       </plugin>
       <plugin>
         <!-- target/steadicam.jar: the command-line tool with its libraries. The plain jar stays the
-             jAER plugin jar, with our classes only. -->
+             jAER plugin jar: our classes, and the one library jAER lacks, relocated (plugin-jar). -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.6.0</version>
         <executions>
+          <execution>
+            <!-- The jAER plugin jar (the main artifact) carries Hipparchus, which jAER does not ship and
+                 Calibrate From Motion needs, relocated under our package so that it can never clash
+                 with another copy on jAER's class path. -->
+            <id>plugin-jar</id>
+            <phase>package</phase>
+            <goals><goal>shade</goal></goals>
+            <configuration>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <artifactSet>
+                <includes>
+                  <include>org.hipparchus:*</include>
+                </includes>
+              </artifactSet>
+              <relocations>
+                <relocation>
+                  <pattern>org.hipparchus</pattern>
+                  <shadedPattern>io.github.imusteadicam.shaded.hipparchus</shadedPattern>
+                </relocation>
+              </relocations>
+              <filters>
+                <filter>
+                  <artifact>org.hipparchus:*</artifact>
+                  <excludes>
+                    <exclude>META-INF/MANIFEST.MF</exclude>
+                    <!-- translations of its messages, found by their original package name: English only -->
+                    <exclude>assets/**</exclude>
+                    <exclude>META-INF/versions/*/module-info.class</exclude>
+                    <exclude>module-info.class</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+            </configuration>
+          </execution>
           <execution>
             <id>cli-jar</id>
             <phase>package</phase>
@@ -231,6 +265,12 @@
             <configuration>
               <outputFile>${project.build.directory}/steadicam.jar</outputFile>
               <createDependencyReducedPom>false</createDependencyReducedPom>
+              <!-- the plugin jar above already holds Hipparchus, relocated -->
+              <artifactSet>
+                <excludes>
+                  <exclude>org.hipparchus:*</exclude>
+                </excludes>
+              </artifactSet>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>io.github.imusteadicam.cli.SteadicamCli</mainClass>

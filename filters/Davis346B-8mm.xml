@@ -17,8 +17,8 @@
             <map>
               <entry key="ImuSteadicam.filterEnabled" value="true"/>
               <entry key="ImuSteadicam.lensFocalLengthMm" value="8.0"/>
-              <entry key="ImuSteadicam.tauPanTiltMs" value="1000.0"/>
-              <entry key="ImuSteadicam.tauRollMs" value="1000.0"/>
+              <entry key="ImuSteadicam.tauPanTiltMs" value="2500.0"/>
+              <entry key="ImuSteadicam.tauRollMs" value="2500.0"/>
               <entry key="ImuSteadicam.resetLimitDeg" value="30.0"/>
               <entry key="ImuSteadicam.warpModel" value="ROTATION"/>
               <entry key="ImuSteadicam.integration" value="QUATERNION"/>

@@ -25,7 +25,7 @@ class JarContentsIT {
     /** Packages of jAER and of the stand-in (src/jaer-api/java). */
     private static final String[] FORBIDDEN = {"net/sf/jaer/", "eu/seebetter/", "ch/unizh/"};
 
-    /** The plugin jar goes into jAER's jars/ folder: it must carry no third-party classes. */
+    /** The plugin jar goes into jAER's jars/ folder: third-party code in it only under our own package (relocated). */
     @Test
     void pluginJarHoldsOnlyOurClasses() throws IOException {
         Path dir = Path.of(System.getProperty("steadicam.buildDir", "target"));
@@ -41,6 +41,29 @@ class JarContentsIT {
             }
         }
         assertTrue(foreign.isEmpty(), "third-party entries in the plugin jar " + jar + ": " + foreign);
+    }
+
+    /**
+     * jAER ships no Hipparchus, which Calibrate From Motion's optimizer needs: the plugin jar carries it,
+     * relocated under our package, and our classes use that copy.
+     */
+    @Test
+    void pluginJarCarriesTheOptimizerRelocated() throws IOException {
+        Path dir = Path.of(System.getProperty("steadicam.buildDir", "target"));
+        Path jar = dir.resolve(System.getProperty("steadicam.finalName", "imu-steadicam") + ".jar");
+        try (ZipFile z = new ZipFile(jar.toFile())) {
+            assertTrue(z.getEntry("io/github/imusteadicam/shaded/hipparchus/optim/nonlinear/scalar/noderiv/BOBYQAOptimizer.class") != null,
+                    "BOBYQA relocated into " + jar);
+            StringBuilder calibrator = new StringBuilder();
+            for (Enumeration<? extends ZipEntry> en = z.entries(); en.hasMoreElements();) {
+                ZipEntry e = en.nextElement();
+                if (e.getName().startsWith("io/github/imusteadicam/core/calibration/MotionCalibrator")) {
+                    calibrator.append(new String(z.getInputStream(e).readAllBytes(), java.nio.charset.StandardCharsets.ISO_8859_1));
+                }
+            }
+            assertTrue(calibrator.indexOf("io/github/imusteadicam/shaded/hipparchus/") >= 0, "MotionCalibrator uses the relocated copy");
+            assertTrue(calibrator.indexOf("org/hipparchus/") < 0, "MotionCalibrator refers to no unrelocated Hipparchus class");
+        }
     }
 
     @Test

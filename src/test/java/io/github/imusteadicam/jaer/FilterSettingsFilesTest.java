@@ -83,6 +83,20 @@ class FilterSettingsFilesTest {
                     assertNotNull(d, file + ": " + prop + " is a property of the filter");
                     checkValue(file + " " + prop, d.getPropertyType(), prop, value);
                 }
+                // a preset sets the sensor's lens; every other stabilizer setting is the filter's own default
+                SteadicamSettings defaults = new SteadicamSettings();
+                for (java.lang.reflect.RecordComponent rc : SteadicamSettings.class.getRecordComponents()) {
+                    String value = f.get("ImuSteadicam." + rc.getName(), null);
+                    if (value == null || rc.getName().equals("lensFocalLengthMm")) {
+                        continue;
+                    }
+                    Object def = rc.getAccessor().invoke(defaults);
+                    if (def instanceof Number n) {
+                        assertEquals(n.doubleValue(), Double.parseDouble(value), 1e-6, file + ": " + rc.getName() + " is the filter's default");
+                    } else {
+                        assertEquals(def instanceof Enum<?> e ? e.name() : String.valueOf(def), value, file + ": " + rc.getName() + " is the filter's default");
+                    }
+                }
                 String lensInName = file.getFileName().toString().replaceAll(".*-([0-9.]+)mm\\.xml", "$1");
                 assertEquals(Float.parseFloat(lensInName), Float.parseFloat(f.get("ImuSteadicam.lensFocalLengthMm", "")), file.toString());
 
