@@ -72,10 +72,11 @@ public final class StillnessCheck {
         }
         double sharpening = eventSharpening(seg, camera, mean, tested);
         if (sharpening > MAX_SHARPENING) {
-            return refused(gyro, String.format(Locale.ROOT, "calibration refused: the camera moved during the capture "
-                    + "(the events follow the gyro's mean rate %s deg/s: compensating %s deg/s of it as motion makes "
-                    + "them x%.3f sharper than compensating the opposite; a still camera gives at most x%.2f), so that "
-                    + "rate is a slow turn, not a bias. Hold the camera still and retry.",
+            // the conclusion and what to do first: a display with room for a few lines keeps them
+            return refused(gyro, String.format(Locale.ROOT, "calibration refused: the camera was turning slowly, "
+                    + "not still; hold it still and retry (the events follow the gyro's mean rate %s deg/s: "
+                    + "compensating %s deg/s of it as motion makes them x%.3f sharper than compensating the opposite; "
+                    + "a still camera gives at most x%.2f).",
                     GyroCalibration.describe(mean), GyroCalibration.describe(tested), sharpening, MAX_SHARPENING));
         }
         String events = Double.isNaN(sharpening) ? "too few events to check them"
