@@ -90,17 +90,13 @@ public final class SimulateCommand implements Callable<Integer> {
                 .put("camera", name + ", " + cam.widthPx() + "x" + cam.heightPx() + " px, simulated 6 mm lens");
         try (ProgressBar bar = ProgressBar.overTime(spec.commandLine().getErr(), us, progress || System.console() != null)) {
             try (RecordingWriter w = fmt.create(temp, SimulatedRecordingReader.infoFor(cam, name), made)) {
-                RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+                // the simulator reuses one chunk and its batches, so one view hands them straight to the writer
+                RecordingChunk[] view = {null};
                 sim.stream(c -> {
-                    chunk.clear();
-                    chunk.events.ensureCapacity(c.events.size);
-                    for (int i = 0; i < c.events.size; i++) {
-                        chunk.events.addFrom(c.events, i);
+                    if (view[0] == null || view[0].events != c.events || view[0].imu != c.imu) {
+                        view[0] = new RecordingChunk(c.events, c.imu);
                     }
-                    for (int i = 0; i < c.imu.size; i++) {
-                        chunk.imu.add(c.imu.timestampUs[i], c.imu.gyroXDegPerS[i], c.imu.gyroYDegPerS[i], c.imu.gyroZDegPerS[i],
-                                c.imu.accelXG[i], c.imu.accelYG[i], c.imu.accelZG[i], c.imu.temperatureC[i]);
-                    }
+                    RecordingChunk chunk = view[0];
                     counts[0] += c.events.size;
                     counts[1] += c.imu.size;
                     if (firstUs[0] == Long.MIN_VALUE) {

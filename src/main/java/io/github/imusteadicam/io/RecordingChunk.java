@@ -4,6 +4,7 @@ import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
 
 /**
  * One chunk of a recording as a reader delivers it and a writer takes it: DVS events and IMU samples
@@ -19,6 +20,15 @@ public final class RecordingChunk {
     public RecordingChunk(int eventCapacity, int imuCapacity) {
         events = new EventBatch(eventCapacity);
         imu = new ImuBatch(imuCapacity);
+    }
+
+    /**
+     * A chunk over batches the caller owns, without copying them: a producer that fills its own batches
+     * (the simulator) hands them to a writer as they are.
+     */
+    public RecordingChunk(EventBatch events, ImuBatch imu) {
+        this.events = Objects.requireNonNull(events, "events");
+        this.imu = Objects.requireNonNull(imu, "imu");
     }
 
     public void clear() {
