@@ -31,7 +31,7 @@ class FilterSettingsLoadIT {
         DAVIS240C chip = new DAVIS240C();
         ImuSteadicam f = load(chip, "filters/DAVIS240C-4.5mm.xml", "/jaer/chips/DAVIS240C");
         assertEquals(4.5f, f.getLensFocalLengthMm());
-        assertEquals(1000f, f.getTauPanTiltMs());
+        assertEquals(2500f, f.getTauPanTiltMs()); // the filter's own default, which the presets keep
         assertEquals(30f, f.getResetLimitDeg());
         assertEquals(WarpModel.ROTATION, f.getWarpModel());
         assertEquals(OutputMode.FLAG, f.getOffArrayPolicy());
