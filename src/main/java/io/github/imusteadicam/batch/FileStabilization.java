@@ -101,10 +101,12 @@ public final class FileStabilization {
         RecordingFormat outFormat = RecordingFormat.byNameOrExtension(s.outputFormat(), out);
         long inBytes = Files.size(in);
         StabilizerConfig config;
+        boolean hasImu;
         try (RecordingReader r = RecordingFiles.open(in, s.readerOptions())) {
             RecordingInfo info = r.info();
             checkStreams(in, info, s.passThroughWithoutImu());
             config = s.configFor().apply(info);
+            hasImu = info.hasImu();
         }
         if (s.calibrationSegmentUs() != null) {
             SegmentBias bias = calibrateFrom(in, config, s.calibrationSegmentUs(), s.readerOptions());
@@ -112,7 +114,7 @@ public final class FileStabilization {
             notes.add(bias.note());
         }
         Map<CameraProvenance.Parameter, String> estimated = new EnumMap<>(CameraProvenance.Parameter.class);
-        if (s.biasFromGravity() && info0Imu(in)) {
+        if (s.biasFromGravity() && hasImu) {
             GravityBias.Estimate g = RecordingCalibration.gravityBias(in, config, s.readerOptions());
             if (g.ok()) {
                 double[] b = g.biasDegPerS();
@@ -123,7 +125,7 @@ public final class FileStabilization {
                 notes.add(g.message() + "; the bias stays as it was");
             }
         }
-        if (s.autoCalibrate() != null && info0Imu(in)) {
+        if (s.autoCalibrate() != null && hasImu) {
             RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,
                     s.autoCalibrate(), null);
             notes.add("--auto-calibrate: " + cal.calibration().message());
@@ -192,13 +194,6 @@ public final class FileStabilization {
         }
         double[] b = cal.biasDegPerS();
         return new SegmentBias(config.withBiasDegPerS(b[0], b[1], b[2]), seg + ": " + cal.message());
-    }
-
-    /** True when the recording has an IMU stream to calibrate with. */
-    private static boolean info0Imu(Path in) throws IOException {
-        try (RecordingReader r = RecordingFiles.open(in)) {
-            return r.info().hasImu();
-        }
     }
 
     /** Refuses a recording without an event stream, or without IMU unless allowed. */
