@@ -20,7 +20,6 @@ import io.github.imusteadicam.io.RecordingWriter;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import io.github.imusteadicam.core.calibration.GravityBias;
 import io.github.imusteadicam.core.calibration.MotionCalibration;
 import java.util.ArrayList;
 import java.util.EnumMap;
@@ -115,15 +114,12 @@ public final class FileStabilization {
         }
         Map<CameraProvenance.Parameter, String> estimated = new EnumMap<>(CameraProvenance.Parameter.class);
         if (s.biasFromGravity() && hasImu) {
-            GravityBias.Estimate g = RecordingCalibration.gravityBias(in, config, s.readerOptions());
-            if (g.ok()) {
-                double[] b = g.biasDegPerS();
-                config = config.withBiasDegPerS(b[0], b[1], b[2]);
-                estimated.put(CameraProvenance.Parameter.GYRO_BIAS, "across gravity, from the accelerometer");
-                notes.add(g.message());
-            } else {
-                notes.add(g.message() + "; the bias stays as it was");
+            RecordingCalibration.GravityStep g = RecordingCalibration.applyGravityBias(in, config, s.readerOptions());
+            config = g.config();
+            if (g.applied()) {
+                estimated.put(CameraProvenance.Parameter.GYRO_BIAS, RecordingCalibration.GRAVITY_BIAS_SOURCE);
             }
+            notes.add(g.note());
         }
         if (s.autoCalibrate() != null && hasImu) {
             RecordingCalibration.Result cal = RecordingCalibration.run(in, config, RecordingCalibration.DEFAULT_SECONDS,

@@ -91,6 +91,27 @@ public final class RecordingCalibration {
         return GravityBias.estimate(c.snapshot(), config.biasDegPerS());
     }
 
+    /** How the gyro bias estimated across gravity is named where its source is shown. */
+    public static final String GRAVITY_BIAS_SOURCE = "across gravity, from the accelerometer";
+
+    /**
+     * LOCK's first step, the same for {@code stabilize} and {@code report}: the configuration with the
+     * bias across gravity when the estimate holds ({@code applied}), else {@code config} as it was; and
+     * the sentence that says which.
+     */
+    public record GravityStep(StabilizerConfig config, boolean applied, String note) {}
+
+    /** Runs {@link #gravityBias} and applies its estimate when it holds. */
+    public static GravityStep applyGravityBias(Path file, StabilizerConfig config, ReaderOptions options)
+            throws IOException {
+        GravityBias.Estimate g = gravityBias(file, config, options);
+        if (!g.ok()) {
+            return new GravityStep(config, false, g.message() + "; the bias stays as it was");
+        }
+        double[] b = g.biasDegPerS();
+        return new GravityStep(config.withBiasDegPerS(b[0], b[1], b[2]), true, g.message());
+    }
+
     /**
      * Calibrates {@code file} starting from {@code start} (whose camera and axes match the file).
      *

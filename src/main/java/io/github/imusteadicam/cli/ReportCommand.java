@@ -1,9 +1,12 @@
 package io.github.imusteadicam.cli;
 
 import io.github.imusteadicam.batch.FileStabilization;
+import io.github.imusteadicam.batch.RecordingCalibration;
 import io.github.imusteadicam.batch.StabilizationRefusedException;
 import io.github.imusteadicam.core.StabilizerConfig;
 import io.github.imusteadicam.core.camera.CameraProvenance;
+import io.github.imusteadicam.core.camera.ParameterSource;
+import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.report.ReportRecording;
@@ -76,16 +79,14 @@ public final class ReportCommand implements Callable<Integer> {
             config = bias.config();
             out.println(bias.note());
         }
-        if (stabilizer.mode().biasFromGravity() && sources.bias() == io.github.imusteadicam.core.camera.ParameterSource.DEFAULT) {
+        if (stabilizer.mode().biasFromGravity() && sources.bias() == ParameterSource.DEFAULT) {
             // the same first step as stabilize's for this mode, so that the report shows what stabilize writes
-            io.github.imusteadicam.core.calibration.GravityBias.Estimate g = io.github.imusteadicam.batch.RecordingCalibration
-                    .gravityBias(input, config, io.github.imusteadicam.io.ReaderOptions.DEFAULT);
-            out.println("  note    " + g.message() + (g.ok() ? "" : "; the bias stays as it was"));
-            if (g.ok()) {
-                double[] b = g.biasDegPerS();
-                config = config.withBiasDegPerS(b[0], b[1], b[2]);
-                sources = sources.with(io.github.imusteadicam.core.camera.CameraProvenance.Parameter.GYRO_BIAS,
-                        io.github.imusteadicam.core.camera.ParameterSource.ESTIMATED, "across gravity, from the accelerometer");
+            RecordingCalibration.GravityStep g = RecordingCalibration.applyGravityBias(input, config, ReaderOptions.DEFAULT);
+            out.println("  note    " + g.note());
+            config = g.config();
+            if (g.applied()) {
+                sources = sources.with(CameraProvenance.Parameter.GYRO_BIAS, ParameterSource.ESTIMATED,
+                        RecordingCalibration.GRAVITY_BIAS_SOURCE);
             }
         }
         try (ProgressBar bar = new ProgressBar(spec.commandLine().getErr(), new long[] {Files.size(input)},
