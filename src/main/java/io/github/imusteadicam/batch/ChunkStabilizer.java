@@ -210,14 +210,7 @@ public final class ChunkStabilizer {
         }
         copyImu(m, j, m.size, dst.imu);
         m.size = j;
-        if (!c.passThrough.isEmpty()) {
-            keep.clear();
-            for (RecordingChunk.PassThrough p : c.passThrough) {
-                (p.timestampUs() >= cut ? dst.passThrough : keep).add(p);
-            }
-            c.passThrough.clear();
-            c.passThrough.addAll(keep);
-        }
+        movePassThrough(c, dst, cut, Long.MAX_VALUE);
     }
 
     /**
@@ -239,14 +232,21 @@ public final class ChunkStabilizer {
             m.size = 0;
             copyImu(m, j, j + rest, m);
         }
-        if (!src.passThrough.isEmpty()) {
-            keep.clear();
-            for (RecordingChunk.PassThrough p : src.passThrough) {
-                (p.timestampUs() < first ? dst.passThrough : keep).add(p);
-            }
-            src.passThrough.clear();
-            src.passThrough.addAll(keep);
+        movePassThrough(src, dst, Long.MIN_VALUE, first);
+    }
+
+    /** Moves {@code src}'s pass-through records stamped in [fromUs, untilUs) to the end of {@code dst}, in order. */
+    private void movePassThrough(RecordingChunk src, RecordingChunk dst, long fromUs, long untilUs) {
+        if (src.passThrough.isEmpty()) {
+            return;
         }
+        keep.clear();
+        for (RecordingChunk.PassThrough p : src.passThrough) {
+            long t = p.timestampUs();
+            (t >= fromUs && t < untilUs ? dst.passThrough : keep).add(p);
+        }
+        src.passThrough.clear();
+        src.passThrough.addAll(keep);
     }
 
     /** Appends all of {@code src}'s records to {@code dst}. */
