@@ -33,7 +33,7 @@ class ImuSteadicamRealChainIT {
     static void setUp() {
         chip = new DAVIS240C();
         CameraModel cam = CameraModel.davis240();
-        rec = new SyntheticDavis(SimulationPresets.config(cam, 7, 300_000).gyroBiasDegPerS(0, 0, 0).build(),
+        rec = new SyntheticDavis(SimulationPresets.config(cam, 7, 300_000).withGyroBiasDegPerS(0, 0, 0),
                 SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5()).collect();
         packets = new SimJaerPackets(rec, 180, 10_000, 0);
     }

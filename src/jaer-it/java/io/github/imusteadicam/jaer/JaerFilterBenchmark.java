@@ -74,7 +74,7 @@ public final class JaerFilterBenchmark {
         long durationUs = args.length > 1 ? Long.parseLong(args[1]) : 1_000_000;
         DAVIS240C chip = new DAVIS240C();
         CameraModel cam = CameraModel.davis240();
-        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 7, durationUs).build(),
+        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 7, durationUs),
                 SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5()).collect();
         SimJaerPackets sp = new SimJaerPackets(rec, 180, 10_000, 0);
         long events = rec.size();

@@ -59,7 +59,7 @@ public final class SimulatedEvaluation {
     public static GyroCalibration calibrateWhileStill(SimulatedRecording rec, AxisMapping axes, int samples) {
         long durationUs = (long) Math.ceil(samples * 1e6 / rec.config().imuRateHz()) + 1000;
         SimulatedRecording still = new SyntheticDavis(
-                rec.config().toBuilder().durationUs(durationUs).seed(rec.config().seed() + 1).build(),
+                rec.config().withDurationUs(durationUs).withSeed(rec.config().seed() + 1),
                 rec.scene(), StaticMotion.INSTANCE).collect();
         return ImuKnotBuilder.calibrateStill(still.imu, axes, samples);
     }

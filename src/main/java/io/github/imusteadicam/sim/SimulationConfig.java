@@ -1,419 +1,307 @@
 package io.github.imusteadicam.sim;
 
+import java.util.Objects;
+
 /**
- * Every parameter of a simulation run except the scene and the motion; immutable, built with
- * {@link #builder()}. The defaults are a DAVIS240 with the project's default 4.5 mm lens, the DVS model of the simulator
- * (contrast threshold 0.2 with 0.02 mismatch, 100 us refractory period, 0.1 Hz/pixel background noise,
- * one hot pixel firing every 1 ms) and a 1 kHz IMU with a 2 deg/s gyro bias on x.
+ * Every parameter of a simulation run except the scene and the motion: an immutable value, validated when
+ * made; each {@code withX} returns a new one. {@link #DEFAULT} is a DAVIS240 with the project's default
+ * 4.5 mm lens, the DVS model of the simulator (contrast threshold 0.2 with 0.02 mismatch, 100 us
+ * refractory period, 0.1 Hz/pixel background noise, one hot pixel firing every 1 ms) and a 1 kHz IMU with
+ * a 2 deg/s gyro bias on x.
  *
  * <p>Times are microseconds on the event clock; the recording covers [t0Us, t0Us + durationUs).
+ *
+ * @param contrastThresholdOn nominal ON threshold, in units of ln(intensity)
+ * @param contrastThresholdOff nominal OFF threshold (a positive number), in units of ln(intensity)
+ * @param thresholdMismatchSigma standard deviation of the per-pixel threshold around the nominal values
+ * @param logEpsilon added to the intensity before the log, L = ln(I + eps), so black does not diverge
+ * @param supersample samples per pixel side: 1 = pixel centre only, 2 = 2x2 box average
+ * @param warmupUs time after t0 during which the pixels are held in reset (reference level set, no events)
+ * @param hotPixelPeriodUs period of the hot pixel, 0 for none
+ * @param hotPixelXPx hot pixel column, or -1 (with the row -1 too) to choose it from the seed
+ * @param hotPixelYPx hot pixel row, or -1 to choose it from the seed
+ * @param maxShiftPerStepPx largest image motion of any pixel in one simulation step
+ * @param gyroBiasXDegPerS gyro bias on camera x, deg/s (y and z likewise)
+ * @param gyroNoiseDegPerS white noise per gyro sample and axis, standard deviation in deg/s
+ * @param gyroDelayUs the gyro reports w(t - delay) at time t; see {@link #MPU6150_GYRO_DELAY_US}
+ * @param chunkDurationUs nominal time slice of a streamed chunk; a chunk ends at the first step end at or after it
+ * @param maxEventsPerChunk a chunk is also closed (at a step end) once it holds this many events
  */
-public final class SimulationConfig {
+public record SimulationConfig(
+        CameraModel camera,
+        double contrastThresholdOn,
+        double contrastThresholdOff,
+        double thresholdMismatchSigma,
+        long refractoryUs,
+        double logEpsilon,
+        int supersample,
+        long warmupUs,
+        double noiseRateHzPerPixel,
+        long hotPixelPeriodUs,
+        int hotPixelXPx,
+        int hotPixelYPx,
+        double maxShiftPerStepPx,
+        long maxStepUs,
+        double imuRateHz,
+        double gyroBiasXDegPerS,
+        double gyroBiasYDegPerS,
+        double gyroBiasZDegPerS,
+        double gyroNoiseDegPerS,
+        long gyroDelayUs,
+        double accelNoiseG,
+        double temperatureC,
+        long seed,
+        long durationUs,
+        long t0Us,
+        long chunkDurationUs,
+        int maxEventsPerChunk) {
+
     /** Group delay of the MPU-6150 gyro at the DAVIS default filter setting. */
     public static final long MPU6150_GYRO_DELAY_US = 1900;
 
-    private final CameraModel camera;
-    private final double contrastThresholdOn;
-    private final double contrastThresholdOff;
-    private final double thresholdMismatchSigma;
-    private final long refractoryUs;
-    private final double logEpsilon;
-    private final int supersample;
-    private final long warmupUs;
-    private final double noiseRateHzPerPixel;
-    private final long hotPixelPeriodUs;
-    private final int hotPixelXPx;
-    private final int hotPixelYPx;
-    private final double maxShiftPerStepPx;
-    private final long maxStepUs;
-    private final double imuRateHz;
-    private final double[] gyroBiasDegPerS;
-    private final double gyroNoiseDegPerS;
-    private final long gyroDelayUs;
-    private final double accelNoiseG;
-    private final double temperatureC;
-    private final long seed;
-    private final long durationUs;
-    private final long t0Us;
-    private final long chunkDurationUs;
-    private final int maxEventsPerChunk;
+    /** The defaults described above. */
+    public static final SimulationConfig DEFAULT = new SimulationConfig(CameraModel.davis240(), 0.2, 0.2, 0.02, 100,
+            1e-3, 1, 1000, 0.1, 1000, -1, -1, 0.25, 500, 1000, 2.0, 0, 0, 0.1, 0, 0.005, 30, 1, 500_000, 0, 10_000,
+            65_536);
 
-    private SimulationConfig(Builder b) {
-        camera = b.camera;
-        contrastThresholdOn = b.contrastThresholdOn;
-        contrastThresholdOff = b.contrastThresholdOff;
-        thresholdMismatchSigma = b.thresholdMismatchSigma;
-        refractoryUs = b.refractoryUs;
-        logEpsilon = b.logEpsilon;
-        supersample = b.supersample;
-        warmupUs = b.warmupUs;
-        noiseRateHzPerPixel = b.noiseRateHzPerPixel;
-        hotPixelPeriodUs = b.hotPixelPeriodUs;
-        hotPixelXPx = b.hotPixelXPx;
-        hotPixelYPx = b.hotPixelYPx;
-        maxShiftPerStepPx = b.maxShiftPerStepPx;
-        maxStepUs = b.maxStepUs;
-        imuRateHz = b.imuRateHz;
-        gyroBiasDegPerS = b.gyroBiasDegPerS.clone();
-        gyroNoiseDegPerS = b.gyroNoiseDegPerS;
-        gyroDelayUs = b.gyroDelayUs;
-        accelNoiseG = b.accelNoiseG;
-        temperatureC = b.temperatureC;
-        seed = b.seed;
-        durationUs = b.durationUs;
-        t0Us = b.t0Us;
-        chunkDurationUs = b.chunkDurationUs;
-        maxEventsPerChunk = b.maxEventsPerChunk;
+    public SimulationConfig {
+        Objects.requireNonNull(camera, "camera");
+        require(contrastThresholdOn > 0 && contrastThresholdOff > 0, "contrast thresholds must be > 0");
+        require(thresholdMismatchSigma >= 0, "threshold mismatch must be >= 0");
+        require(refractoryUs >= 0, "refractory period must be >= 0");
+        require(logEpsilon > 0, "log epsilon must be > 0");
+        require(supersample == 1 || supersample == 2, "supersample must be 1 or 2");
+        require(warmupUs >= 0 && warmupUs < durationUs, "warm-up must be in [0, duration)");
+        require(noiseRateHzPerPixel >= 0, "noise rate must be >= 0");
+        require(hotPixelPeriodUs >= 0, "hot pixel period must be >= 0");
+        require((hotPixelXPx < 0 && hotPixelYPx < 0)
+                || (hotPixelXPx < camera.widthPx() && hotPixelYPx < camera.heightPx()
+                        && hotPixelXPx >= 0 && hotPixelYPx >= 0), "hot pixel outside the array");
+        require(maxShiftPerStepPx > 0, "max shift per step must be > 0");
+        require(maxStepUs >= 1, "max step must be >= 1 us");
+        require(imuRateHz > 0 && imuRateHz <= 1e6, "IMU rate must be in (0, 1 MHz]");
+        require(Double.isFinite(gyroBiasXDegPerS) && Double.isFinite(gyroBiasYDegPerS)
+                && Double.isFinite(gyroBiasZDegPerS), "gyro bias must be finite");
+        require(gyroNoiseDegPerS >= 0 && accelNoiseG >= 0, "noise must be >= 0");
+        require(gyroDelayUs >= 0, "gyro delay must be >= 0");
+        require(durationUs > 0, "duration must be > 0");
+        require(t0Us >= 0, "t0 must be >= 0");
+        require(chunkDurationUs > 0, "chunk duration must be > 0");
+        require(maxEventsPerChunk > 0, "max events per chunk must be > 0");
     }
 
-    public static Builder builder() {
-        return new Builder();
-    }
-
-    /** A builder holding this config's values. */
-    public Builder toBuilder() {
-        Builder b = new Builder();
-        b.camera = camera;
-        b.contrastThresholdOn = contrastThresholdOn;
-        b.contrastThresholdOff = contrastThresholdOff;
-        b.thresholdMismatchSigma = thresholdMismatchSigma;
-        b.refractoryUs = refractoryUs;
-        b.logEpsilon = logEpsilon;
-        b.supersample = supersample;
-        b.warmupUs = warmupUs;
-        b.noiseRateHzPerPixel = noiseRateHzPerPixel;
-        b.hotPixelPeriodUs = hotPixelPeriodUs;
-        b.hotPixelXPx = hotPixelXPx;
-        b.hotPixelYPx = hotPixelYPx;
-        b.maxShiftPerStepPx = maxShiftPerStepPx;
-        b.maxStepUs = maxStepUs;
-        b.imuRateHz = imuRateHz;
-        b.gyroBiasDegPerS = gyroBiasDegPerS.clone();
-        b.gyroNoiseDegPerS = gyroNoiseDegPerS;
-        b.gyroDelayUs = gyroDelayUs;
-        b.accelNoiseG = accelNoiseG;
-        b.temperatureC = temperatureC;
-        b.seed = seed;
-        b.durationUs = durationUs;
-        b.t0Us = t0Us;
-        b.chunkDurationUs = chunkDurationUs;
-        b.maxEventsPerChunk = maxEventsPerChunk;
-        return b;
-    }
-
-    public CameraModel camera() {
-        return camera;
-    }
-
-    /** Nominal ON threshold, in units of ln(intensity). */
-    public double contrastThresholdOn() {
-        return contrastThresholdOn;
-    }
-
-    /** Nominal OFF threshold (positive number), in units of ln(intensity). */
-    public double contrastThresholdOff() {
-        return contrastThresholdOff;
-    }
-
-    /** Standard deviation of the per-pixel threshold around the nominal values. */
-    public double thresholdMismatchSigma() {
-        return thresholdMismatchSigma;
-    }
-
-    public long refractoryUs() {
-        return refractoryUs;
-    }
-
-    /** Added to the intensity before the log, L = ln(I + eps), so black does not diverge. */
-    public double logEpsilon() {
-        return logEpsilon;
-    }
-
-    /** Samples per pixel side: 1 = pixel centre only, 2 = 2x2 box average. */
-    public int supersample() {
-        return supersample;
-    }
-
-    /** Time after t0 during which the pixels are held in reset (reference level set, no events). */
-    public long warmupUs() {
-        return warmupUs;
-    }
-
-    public double noiseRateHzPerPixel() {
-        return noiseRateHzPerPixel;
-    }
-
-    /** Period of the hot pixel, 0 for none. */
-    public long hotPixelPeriodUs() {
-        return hotPixelPeriodUs;
-    }
-
-    /** Hot pixel column, or -1 to choose it from the seed. */
-    public int hotPixelXPx() {
-        return hotPixelXPx;
-    }
-
-    /** Hot pixel row, or -1 to choose it from the seed. */
-    public int hotPixelYPx() {
-        return hotPixelYPx;
-    }
-
-    /** Largest image motion of any pixel in one simulation step. */
-    public double maxShiftPerStepPx() {
-        return maxShiftPerStepPx;
-    }
-
-    public long maxStepUs() {
-        return maxStepUs;
-    }
-
-    public double imuRateHz() {
-        return imuRateHz;
-    }
-
-    /** Gyro bias on camera x, y, z in deg/s (a copy). */
+    /** Gyro bias on camera x, y, z in deg/s: a new array. */
     public double[] gyroBiasDegPerS() {
-        return gyroBiasDegPerS.clone();
+        return new double[] {gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS};
     }
 
-    /** White noise per gyro sample and axis, standard deviation in deg/s. */
-    public double gyroNoiseDegPerS() {
-        return gyroNoiseDegPerS;
+    /** No background noise, hot pixel, threshold mismatch, IMU noise or gyro bias. */
+    public SimulationConfig noiseless() {
+        return withThresholdMismatchSigma(0).withNoiseRateHzPerPixel(0).withHotPixelPeriodUs(0)
+                .withGyroBiasDegPerS(0, 0, 0).withGyroNoiseDegPerS(0).withAccelNoiseG(0);
     }
 
-    /** The gyro reports w(t - delay) at time t; see {@link #MPU6150_GYRO_DELAY_US}. */
-    public long gyroDelayUs() {
-        return gyroDelayUs;
+    /** The ON and OFF thresholds set to the same value. */
+    public SimulationConfig withContrastThreshold(double v) {
+        return withContrastThresholdOn(v).withContrastThresholdOff(v);
     }
 
-    public double accelNoiseG() {
-        return accelNoiseG;
+    public SimulationConfig withCamera(CameraModel v) {
+        return new SimulationConfig(v, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
     }
 
-    public double temperatureC() {
-        return temperatureC;
+    public SimulationConfig withContrastThresholdOn(double v) {
+        return new SimulationConfig(camera, v, contrastThresholdOff, thresholdMismatchSigma, refractoryUs,
+                logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
     }
 
-    public long seed() {
-        return seed;
+    public SimulationConfig withContrastThresholdOff(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, v, thresholdMismatchSigma, refractoryUs, logEpsilon,
+                supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
     }
 
-    public long durationUs() {
-        return durationUs;
+    public SimulationConfig withThresholdMismatchSigma(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, v, refractoryUs, logEpsilon,
+                supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
     }
 
-    public long t0Us() {
-        return t0Us;
+    public SimulationConfig withRefractoryUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma, v,
+                logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
     }
 
-    /** Nominal time slice of a streamed chunk; a chunk ends at the first step end at or after it. */
-    public long chunkDurationUs() {
-        return chunkDurationUs;
+    public SimulationConfig withLogEpsilon(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, v, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
     }
 
-    /** A chunk is also closed (at a step end) once it holds this many events. */
-    public int maxEventsPerChunk() {
-        return maxEventsPerChunk;
+    public SimulationConfig withSupersample(int v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, v, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
     }
 
-    /** Mutable builder with the defaults described on {@link SimulationConfig}. */
-    public static final class Builder {
-        private CameraModel camera = CameraModel.davis240();
-        private double contrastThresholdOn = 0.2;
-        private double contrastThresholdOff = 0.2;
-        private double thresholdMismatchSigma = 0.02;
-        private long refractoryUs = 100;
-        private double logEpsilon = 1e-3;
-        private int supersample = 1;
-        private long warmupUs = 1000;
-        private double noiseRateHzPerPixel = 0.1;
-        private long hotPixelPeriodUs = 1000;
-        private int hotPixelXPx = -1;
-        private int hotPixelYPx = -1;
-        private double maxShiftPerStepPx = 0.25;
-        private long maxStepUs = 500;
-        private double imuRateHz = 1000;
-        private double[] gyroBiasDegPerS = {2.0, 0, 0};
-        private double gyroNoiseDegPerS = 0.1;
-        private long gyroDelayUs = 0;
-        private double accelNoiseG = 0.005;
-        private double temperatureC = 30;
-        private long seed = 1;
-        private long durationUs = 500_000;
-        private long t0Us = 0;
-        private long chunkDurationUs = 10_000;
-        private int maxEventsPerChunk = 65_536;
+    public SimulationConfig withWarmupUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, v, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        private Builder() {}
+    public SimulationConfig withNoiseRateHzPerPixel(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, v, hotPixelPeriodUs, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder camera(CameraModel v) {
-            camera = v;
-            return this;
-        }
+    public SimulationConfig withHotPixelPeriodUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, v, hotPixelXPx, hotPixelYPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        /** Sets the ON and OFF thresholds to the same value. */
-        public Builder contrastThreshold(double v) {
-            contrastThresholdOn = v;
-            contrastThresholdOff = v;
-            return this;
-        }
+    /** The hot pixel's column and row (both -1: chosen from the seed). */
+    public SimulationConfig withHotPixel(int xPx, int yPx) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, xPx, yPx,
+                maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder contrastThresholdOn(double v) {
-            contrastThresholdOn = v;
-            return this;
-        }
+    public SimulationConfig withMaxShiftPerStepPx(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, v, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder contrastThresholdOff(double v) {
-            contrastThresholdOff = v;
-            return this;
-        }
+    public SimulationConfig withMaxStepUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, v, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder thresholdMismatchSigma(double v) {
-            thresholdMismatchSigma = v;
-            return this;
-        }
+    public SimulationConfig withImuRateHz(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, v, gyroBiasXDegPerS, gyroBiasYDegPerS, gyroBiasZDegPerS,
+                gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder refractoryUs(long v) {
-            refractoryUs = v;
-            return this;
-        }
+    /** Gyro bias on camera x, y, z, deg/s. */
+    public SimulationConfig withGyroBiasDegPerS(double x, double y, double z) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, x, y, z, gyroNoiseDegPerS, gyroDelayUs,
+                accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder logEpsilon(double v) {
-            logEpsilon = v;
-            return this;
-        }
+    public SimulationConfig withGyroNoiseDegPerS(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, v, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us, chunkDurationUs,
+                maxEventsPerChunk);
+    }
 
-        public Builder supersample(int v) {
-            supersample = v;
-            return this;
-        }
+    public SimulationConfig withGyroDelayUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, v, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder warmupUs(long v) {
-            warmupUs = v;
-            return this;
-        }
+    public SimulationConfig withAccelNoiseG(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, v, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder noiseRateHzPerPixel(double v) {
-            noiseRateHzPerPixel = v;
-            return this;
-        }
+    public SimulationConfig withTemperatureC(double v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, v, seed, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder hotPixelPeriodUs(long v) {
-            hotPixelPeriodUs = v;
-            return this;
-        }
+    public SimulationConfig withSeed(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, v, durationUs, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder hotPixel(int xPx, int yPx) {
-            hotPixelXPx = xPx;
-            hotPixelYPx = yPx;
-            return this;
-        }
+    public SimulationConfig withDurationUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, v, t0Us,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder maxShiftPerStepPx(double v) {
-            maxShiftPerStepPx = v;
-            return this;
-        }
+    public SimulationConfig withT0Us(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, v,
+                chunkDurationUs, maxEventsPerChunk);
+    }
 
-        public Builder maxStepUs(long v) {
-            maxStepUs = v;
-            return this;
-        }
+    public SimulationConfig withChunkDurationUs(long v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                v, maxEventsPerChunk);
+    }
 
-        public Builder imuRateHz(double v) {
-            imuRateHz = v;
-            return this;
-        }
+    public SimulationConfig withMaxEventsPerChunk(int v) {
+        return new SimulationConfig(camera, contrastThresholdOn, contrastThresholdOff, thresholdMismatchSigma,
+                refractoryUs, logEpsilon, supersample, warmupUs, noiseRateHzPerPixel, hotPixelPeriodUs, hotPixelXPx,
+                hotPixelYPx, maxShiftPerStepPx, maxStepUs, imuRateHz, gyroBiasXDegPerS, gyroBiasYDegPerS,
+                gyroBiasZDegPerS, gyroNoiseDegPerS, gyroDelayUs, accelNoiseG, temperatureC, seed, durationUs, t0Us,
+                chunkDurationUs, v);
+    }
 
-        public Builder gyroBiasDegPerS(double x, double y, double z) {
-            gyroBiasDegPerS = new double[] {x, y, z};
-            return this;
-        }
-
-        public Builder gyroNoiseDegPerS(double v) {
-            gyroNoiseDegPerS = v;
-            return this;
-        }
-
-        public Builder gyroDelayUs(long v) {
-            gyroDelayUs = v;
-            return this;
-        }
-
-        public Builder accelNoiseG(double v) {
-            accelNoiseG = v;
-            return this;
-        }
-
-        public Builder temperatureC(double v) {
-            temperatureC = v;
-            return this;
-        }
-
-        public Builder seed(long v) {
-            seed = v;
-            return this;
-        }
-
-        public Builder durationUs(long v) {
-            durationUs = v;
-            return this;
-        }
-
-        public Builder t0Us(long v) {
-            t0Us = v;
-            return this;
-        }
-
-        public Builder chunkDurationUs(long v) {
-            chunkDurationUs = v;
-            return this;
-        }
-
-        public Builder maxEventsPerChunk(int v) {
-            maxEventsPerChunk = v;
-            return this;
-        }
-
-        /** Turns off background noise, the hot pixel, threshold mismatch and IMU noise and bias. */
-        public Builder noiseless() {
-            thresholdMismatchSigma = 0;
-            noiseRateHzPerPixel = 0;
-            hotPixelPeriodUs = 0;
-            gyroBiasDegPerS = new double[] {0, 0, 0};
-            gyroNoiseDegPerS = 0;
-            accelNoiseG = 0;
-            return this;
-        }
-
-        public SimulationConfig build() {
-            require(camera != null, "camera is required");
-            require(contrastThresholdOn > 0 && contrastThresholdOff > 0, "contrast thresholds must be > 0");
-            require(thresholdMismatchSigma >= 0, "threshold mismatch must be >= 0");
-            require(refractoryUs >= 0, "refractory period must be >= 0");
-            require(logEpsilon > 0, "log epsilon must be > 0");
-            require(supersample == 1 || supersample == 2, "supersample must be 1 or 2");
-            require(warmupUs >= 0 && warmupUs < durationUs, "warm-up must be in [0, duration)");
-            require(noiseRateHzPerPixel >= 0, "noise rate must be >= 0");
-            require(hotPixelPeriodUs >= 0, "hot pixel period must be >= 0");
-            require((hotPixelXPx < 0 && hotPixelYPx < 0)
-                    || (hotPixelXPx < camera.widthPx() && hotPixelYPx < camera.heightPx()
-                            && hotPixelXPx >= 0 && hotPixelYPx >= 0), "hot pixel outside the array");
-            require(maxShiftPerStepPx > 0, "max shift per step must be > 0");
-            require(maxStepUs >= 1, "max step must be >= 1 us");
-            require(imuRateHz > 0 && imuRateHz <= 1e6, "IMU rate must be in (0, 1 MHz]");
-            require(gyroNoiseDegPerS >= 0 && accelNoiseG >= 0, "noise must be >= 0");
-            require(gyroDelayUs >= 0, "gyro delay must be >= 0");
-            require(durationUs > 0, "duration must be > 0");
-            require(t0Us >= 0, "t0 must be >= 0");
-            require(chunkDurationUs > 0, "chunk duration must be > 0");
-            require(maxEventsPerChunk > 0, "max events per chunk must be > 0");
-            return new SimulationConfig(this);
-        }
-
-        private static void require(boolean ok, String message) {
-            if (!ok) {
-                throw new IllegalArgumentException(message);
-            }
+    private static void require(boolean ok, String message) {
+        if (!ok) {
+            throw new IllegalArgumentException(message);
         }
     }
 }

@@ -4,7 +4,7 @@ package io.github.imusteadicam.sim;
  * Ready-made simulations of the paper's two experiments, on a DAVIS240 (the paper's sensor) or a
  * DAVIS346 (same 18.5 um pixels, larger array), both behind the paper's 6 mm lens
  * ({@link CameraModel#PAPER_FOCAL_LENGTH_MM}), which these scenarios state; the simulator's own
- * default lens is the project's 4.5 mm. The pieces (config builder, scene,
+ * default lens is the project's 4.5 mm. The pieces (config, scene,
  * motion) are public too, so a test can change one parameter and keep the rest.
  */
 public final class SimulationPresets {
@@ -20,8 +20,8 @@ public final class SimulationPresets {
     private SimulationPresets() {}
 
     /** Default config (see {@link SimulationConfig}) with a seed, duration and camera. */
-    public static SimulationConfig.Builder config(CameraModel camera, long seed, long durationUs) {
-        return SimulationConfig.builder().camera(camera).seed(seed).durationUs(durationUs);
+    public static SimulationConfig config(CameraModel camera, long seed, long durationUs) {
+        return SimulationConfig.DEFAULT.withCamera(camera).withSeed(seed).withDurationUs(durationUs);
     }
 
     /** One image pixel measured on a plane at this distance: the width over which edges are blurred. */
@@ -46,7 +46,7 @@ public final class SimulationPresets {
     }
 
     public static SyntheticDavis paperFig5Shake(CameraModel camera, long seed, long durationUs) {
-        return new SyntheticDavis(config(camera, seed, durationUs).build(), paperFig5Scene(camera),
+        return new SyntheticDavis(config(camera, seed, durationUs), paperFig5Scene(camera),
                 ShakeMotion.paperFig5());
     }
 
@@ -73,7 +73,7 @@ public final class SimulationPresets {
     }
 
     public static SyntheticDavis paperFig4OfficePan(CameraModel camera, long seed, long durationUs) {
-        return new SyntheticDavis(config(camera, seed, durationUs).build(), paperFig4Scene(camera, seed),
+        return new SyntheticDavis(config(camera, seed, durationUs), paperFig4Scene(camera, seed),
                 paperFig4Motion(durationUs));
     }
 }

@@ -33,7 +33,7 @@ class LensDistortionQualityTest {
     @BeforeAll
     static void simulate() {
         CameraModel cam = new CameraModel(346, 260, 243.1, 243.4, 173.2, 129.8).withRadialTangential(K1, K2, P1, P2, 0);
-        rec = new SyntheticDavis(SimulationPresets.config(cam, 11, 400_000).noiseless().build(),
+        rec = new SyntheticDavis(SimulationPresets.config(cam, 11, 400_000).noiseless(),
                 SimulationPresets.paperFig4Scene(cam, 11), SimulationPresets.paperFig4Motion(400_000)).collect();
     }
 

@@ -125,8 +125,8 @@ class ImuSteadicamCalibrationTest {
         CameraModel cam = new CameraModel(240, 180, fPx, fPx, 119.5, 89.5);
         PanTiltRollMotion motion = new PanTiltRollMotion(SinusoidAngle.ofDegrees(40, 2.1, 0),
                 SinusoidAngle.ofDegrees(35, 2.7, 40), SinusoidAngle.ofDegrees(60, 1.7, 80));
-        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 5, 1_700_000).gyroBiasDegPerS(3, -2, 1)
-                .contrastThreshold(0.3).maxShiftPerStepPx(1.0).build(), SimulationPresets.paperFig4Scene(cam, 5), motion).collect();
+        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 5, 1_700_000).withGyroBiasDegPerS(3, -2, 1)
+                .withContrastThreshold(0.3).withMaxShiftPerStepPx(1.0), SimulationPresets.paperFig4Scene(cam, 5), motion).collect();
         SimJaerPackets packets = new SimJaerPackets(rec, 180, 10_000, 0);
 
         ImuSteadicam f = SteadicamTestChips.freshFilter(chip);

@@ -119,7 +119,7 @@ class ImuSteadicamSettingsTest {
 
     static SimulatedRecording still(long durationUs) {
         CameraModel cam = CameraModel.davis240();
-        return new SyntheticDavis(SimulationPresets.config(cam, 11, durationUs).gyroBiasDegPerS(2.0, -1.0, 0.5).build(),
+        return new SyntheticDavis(SimulationPresets.config(cam, 11, durationUs).withGyroBiasDegPerS(2.0, -1.0, 0.5),
                 SimulationPresets.paperFig5Scene(cam), StaticMotion.INSTANCE).collect();
     }
 
@@ -162,7 +162,7 @@ class ImuSteadicamSettingsTest {
         f.setCalibrationSamples(200);
         f.doCalibrateGyro();
         CameraModel cam = CameraModel.davis240();
-        SimulatedRecording shake = new SyntheticDavis(SimulationPresets.config(cam, 5, 300_000).build(),
+        SimulatedRecording shake = new SyntheticDavis(SimulationPresets.config(cam, 5, 300_000),
                 SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5()).collect();
         FilterRuns.runFilter(f, chip, new SimJaerPackets(shake, 180, 10_000, 0), Order.IMU_FIRST, 1);
         awaitVerdict(f);
@@ -184,7 +184,7 @@ class ImuSteadicamSettingsTest {
         f.setCalibrationSamples(1000);
         f.doCalibrateGyro();
         CameraModel cam = CameraModel.davis240();
-        SimulatedRecording pan = new SyntheticDavis(SimulationPresets.config(cam, 13, 1_200_000).build(),
+        SimulatedRecording pan = new SyntheticDavis(SimulationPresets.config(cam, 13, 1_200_000),
                 SimulationPresets.paperFig5Scene(cam), PanMotion.constantRate(3)).collect();
         FilterRuns.runFilter(f, chip, new SimJaerPackets(pan, 180, 10_000, 0), Order.IMU_FIRST, 1);
         awaitVerdict(f);

@@ -38,7 +38,7 @@ class ImuSteadicamStabilizationTest {
     static void setUp() {
         chip = new SteadicamTestChips.Davis240TestChip();
         CameraModel cam = CameraModel.paperDavis240(); // the paper's Fig. 5 camera; the filter is set to 6 mm
-        rec = new SyntheticDavis(SimulationPresets.config(cam, 7, DURATION_US).gyroBiasDegPerS(0, 0, 0).build(),
+        rec = new SyntheticDavis(SimulationPresets.config(cam, 7, DURATION_US).withGyroBiasDegPerS(0, 0, 0),
                 SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5()).collect();
         packets = new SimJaerPackets(rec, 180, SLICE_US, 0);
     }

@@ -25,7 +25,7 @@ class ReportWindowTest {
         var cam = io.github.imusteadicam.sim.CameraModel.davis240();
         var motion = new PanTiltRollMotion(AngleProfile.ZERO,
                 RatePulseAngle.single(0.5, 0.02, 0.2, Math.toRadians(rateDegPerS)), AngleProfile.ZERO);
-        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 3, 1_000_000).build(),
+        SimulatedRecording rec = new SyntheticDavis(SimulationPresets.config(cam, 3, 1_000_000),
                 SimulationPresets.paperFig5Scene(cam), motion).collect();
         StabilizerConfig cfg = new StabilizerConfig(SimulatedEvaluation.geometryOf(rec.camera())).withHighPassOff()
                 .withResetLimitDeg(Double.POSITIVE_INFINITY).withBiasDegPerS(2.0, 0, 0);

@@ -82,11 +82,11 @@ class DeterminismAndStreamingTest {
 
     @Test
     void concatenatedSmallChunksEqualTheCollectedRecording() {
-        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 9, 80_000).t0Us(123_456).build();
+        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 9, 80_000).withT0Us(123_456);
         PlanarScene scene = SimulationPresets.paperFig5Scene(config.camera());
         SimulatedRecording whole = new SyntheticDavis(config, scene, ShakeMotion.paperFig5()).collect();
 
-        SimulationConfig small = config.toBuilder().chunkDurationUs(2_000).maxEventsPerChunk(1_000).build();
+        SimulationConfig small = config.withChunkDurationUs(2_000).withMaxEventsPerChunk(1_000);
         SimulatedRecording.Collector joined = new SimulatedRecording.Collector();
         int[] chunks = {0};
         int[] maxChunkEvents = {0};

@@ -12,7 +12,7 @@ class EventGenerationTest {
     @Test
     void staticCameraGivesOnlyNoiseAndHotPixelAtTheConfiguredRates() {
         long durationUs = 1_000_000;
-        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 11, durationUs).build();
+        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 11, durationUs);
         SimulatedRecording rec = new SyntheticDavis(config, SimulationPresets.paperFig5Scene(config.camera()),
                 StaticMotion.INSTANCE).collect();
         assertEquals(0, rec.count(EventKind.SIGNAL), "a static camera sees no change");
@@ -81,7 +81,7 @@ class EventGenerationTest {
 
     @Test
     void supersampledPixelsAlsoFireOnlyAtTheEdges() {
-        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 4, 60_000).supersample(2).build();
+        SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 4, 60_000).withSupersample(2);
         SimulatedRecording rec = new SyntheticDavis(config, SimulationPresets.paperFig5Scene(config.camera()),
                 ShakeMotion.paperFig5()).collect();
         CameraModel cam = rec.camera();
@@ -105,7 +105,7 @@ class EventGenerationTest {
 
     @Test
     void timestampsAreSortedAndRespectTheRefractoryPeriod() {
-        SimulationConfig base = SimulationPresets.config(CameraModel.davis240(), 8, 200_000).build();
+        SimulationConfig base = SimulationPresets.config(CameraModel.davis240(), 8, 200_000);
         SyntheticDavis sim = new SyntheticDavis(base, SimulationPresets.paperFig5Scene(base.camera()),
                 ShakeMotion.paperFig5());
         long[] lastSignal = new long[base.camera().pixelCount()];
@@ -151,8 +151,8 @@ class EventGenerationTest {
         double c = 0.2;
         double z = 0.5;
         double eps = 1e-3;
-        SimulationConfig config = SimulationPresets.config(cam, 1, durationUs).noiseless().contrastThreshold(c)
-                .refractoryUs(0).maxShiftPerStepPx(maxShiftPx).logEpsilon(eps).build();
+        SimulationConfig config = SimulationPresets.config(cam, 1, durationUs).noiseless().withContrastThreshold(c)
+                .withRefractoryUs(0).withMaxShiftPerStepPx(maxShiftPx).withLogEpsilon(eps);
         // Offset so that I >> eps over the view: L = ln(I + eps) is then linear in x.
         double offsetM = 0.1;
         Texture ramp = (x, y) -> Math.exp(logSlopePerM * (x + offsetM));

@@ -13,7 +13,7 @@ class GroundTruthTest {
     @Test
     void staticCameraTruthIsThePixelItself() {
         SimulationConfig config = SimulationPresets.config(CameraModel.davis240(), 3, 200_000)
-                .noiseRateHzPerPixel(5).build();
+                .withNoiseRateHzPerPixel(5);
         SimulatedRecording rec = new SyntheticDavis(config, SimulationPresets.paperFig5Scene(config.camera()),
                 StaticMotion.INSTANCE).collect();
         assertTrue(rec.size() > 1000, "noise events to check: " + rec.size());
@@ -26,7 +26,7 @@ class GroundTruthTest {
     @Test
     void panRightByAngleMovesCentreTruthToCxPlusFxTan() {
         double rateDegPerS = 40;
-        SimulationConfig config = SimulationPresets.config(ODD, 3, 100_000).build();
+        SimulationConfig config = SimulationPresets.config(ODD, 3, 100_000);
         SimulatedRecording rec = new SyntheticDavis(config, SimulationPresets.paperFig5Scene(ODD),
                 PanMotion.constantRate(rateDegPerS)).collect();
         assertEquals(50.0, ODD.cxPx());
@@ -46,7 +46,7 @@ class GroundTruthTest {
     void everyEventTruthMatchesThePanFormula() {
         double rateDegPerS = 60;
         CameraModel cam = CameraModel.davis240();
-        SimulationConfig config = SimulationPresets.config(cam, 4, 150_000).build();
+        SimulationConfig config = SimulationPresets.config(cam, 4, 150_000);
         SimulatedRecording rec = new SyntheticDavis(config, SimulationPresets.paperFig5Scene(cam),
                 PanMotion.constantRate(rateDegPerS)).collect();
         assertTrue(rec.count(EventKind.SIGNAL) > 10_000, "signal events: " + rec.count(EventKind.SIGNAL));

@@ -11,8 +11,8 @@ class ImuModelTest {
     /** The IMU does not depend on the pixel array, so a tiny camera keeps these runs fast. */
     private static final CameraModel TINY = new CameraModel(8, 6, 324.3, 324.3, 3.5, 2.5);
 
-    private static SimulatedRecording run(SimulationConfig.Builder b, CameraMotion motion) {
-        SimulationConfig config = b.camera(TINY).build();
+    private static SimulatedRecording run(SimulationConfig c, CameraMotion motion) {
+        SimulationConfig config = c.withCamera(TINY);
         return new SyntheticDavis(config, SimulationPresets.paperFig5Scene(TINY), motion).collect();
     }
 
@@ -22,7 +22,7 @@ class ImuModelTest {
 
     @Test
     void samplesAreAtOneKilohertzFromT0() {
-        SimulatedRecording rec = run(SimulationConfig.builder().t0Us(5_000).durationUs(100_000), ShakeMotion.paperFig5());
+        SimulatedRecording rec = run(SimulationConfig.DEFAULT.withT0Us(5_000).withDurationUs(100_000), ShakeMotion.paperFig5());
         assertEquals(100, rec.imu.size);
         for (int k = 0; k < rec.imu.size; k++) {
             assertEquals(5_000 + 1000L * k, rec.imu.timestampUs[k]);
@@ -37,8 +37,8 @@ class ImuModelTest {
     void meanGyroErrorIsTheConfiguredBias() {
         double[] bias = {2.0, -0.7, 0.3};
         double sigma = 0.1;
-        SimulatedRecording rec = run(SimulationConfig.builder().durationUs(2_000_000)
-                .gyroBiasDegPerS(bias[0], bias[1], bias[2]).gyroNoiseDegPerS(sigma), ShakeMotion.paperFig5());
+        SimulatedRecording rec = run(SimulationConfig.DEFAULT.withDurationUs(2_000_000)
+                .withGyroBiasDegPerS(bias[0], bias[1], bias[2]).withGyroNoiseDegPerS(sigma), ShakeMotion.paperFig5());
         int n = rec.imu.size;
         assertEquals(2000, n);
         float[][] g = gyro(rec.imu);
@@ -60,8 +60,8 @@ class ImuModelTest {
     @Test
     void gyroDelayShiftsTheSignal() {
         long delayUs = SimulationConfig.MPU6150_GYRO_DELAY_US;
-        SimulatedRecording rec = run(SimulationConfig.builder().durationUs(1_000_000).gyroDelayUs(delayUs)
-                .gyroBiasDegPerS(0, 0, 0).gyroNoiseDegPerS(0.1), ShakeMotion.paperFig5());
+        SimulatedRecording rec = run(SimulationConfig.DEFAULT.withDurationUs(1_000_000).withGyroDelayUs(delayUs)
+                .withGyroBiasDegPerS(0, 0, 0).withGyroNoiseDegPerS(0.1), ShakeMotion.paperFig5());
         // Direct comparison: search the lag that best explains the reported pan rate.
         long bestLagUs = -1;
         double bestSq = Double.POSITIVE_INFINITY;

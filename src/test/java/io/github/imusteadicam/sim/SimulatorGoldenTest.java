@@ -52,7 +52,7 @@ class SimulatorGoldenTest {
     @Test
     void fig5OnDavis346WithSupersamplingAndAnOffset() throws Exception {
         CameraModel cam = CameraModel.paperDavis346(); // the paper's lens, as when the digests were taken
-        SimulationConfig cfg = SimulationPresets.config(cam, 7, 100_000).supersample(2).t0Us(123_456).build();
+        SimulationConfig cfg = SimulationPresets.config(cam, 7, 100_000).withSupersample(2).withT0Us(123_456);
         assertEquals("36481/100/2f68d8306acf7ccf", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), ShakeMotion.paperFig5())));
     }
 
@@ -69,7 +69,7 @@ class SimulatorGoldenTest {
     @Test
     void fig4OfficePanWithSupersamplingAndAnOffset() throws Exception {
         CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
-        SimulationConfig cfg = SimulationPresets.config(cam, 4, 200_000).supersample(2).t0Us(5_000).build();
+        SimulationConfig cfg = SimulationPresets.config(cam, 4, 200_000).withSupersample(2).withT0Us(5_000);
         assertEquals("250073/200/abc1a236d7289310", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig4Scene(cam, 4),
                 SimulationPresets.paperFig4Motion(200_000))));
     }
@@ -77,8 +77,8 @@ class SimulatorGoldenTest {
     @Test
     void crossSweptAcrossTheArrayWithoutRefractoryNoiseOrHotPixel() throws Exception {
         CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
-        SimulationConfig cfg = SimulationPresets.config(cam, 11, 250_000).refractoryUs(0).noiseRateHzPerPixel(0)
-                .hotPixelPeriodUs(0).contrastThresholdOn(0.15).contrastThresholdOff(0.25).build();
+        SimulationConfig cfg = SimulationPresets.config(cam, 11, 250_000).withRefractoryUs(0).withNoiseRateHzPerPixel(0)
+                .withHotPixelPeriodUs(0).withContrastThresholdOn(0.15).withContrastThresholdOff(0.25);
         assertEquals("50060/250/e2a7ee38c9b8fb45", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam),
                 PanMotion.sweeps(250_000, 60, 5))));
     }
@@ -86,7 +86,7 @@ class SimulatorGoldenTest {
     @Test
     void staticCameraGivesOnlyNoiseAndTheHotPixel() throws Exception {
         CameraModel cam = CameraModel.paperDavis240(); // the paper's lens, as when the digests were taken
-        SimulationConfig cfg = SimulationPresets.config(cam, 5, 200_000).noiseRateHzPerPixel(2).build();
+        SimulationConfig cfg = SimulationPresets.config(cam, 5, 200_000).withNoiseRateHzPerPixel(2);
         assertEquals("17380/200/323c64742ca1f70c", digest(new SyntheticDavis(cfg, SimulationPresets.paperFig5Scene(cam), StaticMotion.INSTANCE)));
     }
 }

@@ -28,7 +28,7 @@ class MotionCalibratorTest {
     static SimulatedRecording simulate(PanTiltRollMotion motion, long durationUs, long seed) {
         CameraModel cam = new CameraModel(W, H, F, F, CX, CY);
         SimulationConfig cfg = SimulationPresets.config(cam, seed, durationUs)
-                .gyroBiasDegPerS(3, -2, 1).gyroDelayUs(2000).contrastThreshold(0.3).maxShiftPerStepPx(1.0).build();
+                .withGyroBiasDegPerS(3, -2, 1).withGyroDelayUs(2000).withContrastThreshold(0.3).withMaxShiftPerStepPx(1.0);
         return new SyntheticDavis(cfg, SimulationPresets.paperFig4Scene(cam, seed), motion).collect();
     }
 
@@ -101,7 +101,7 @@ class MotionCalibratorTest {
     void tooFewEventsGetsAMessageAndNoNumber() {
         // a still camera: only background noise and a hot pixel
         CameraModel cam = new CameraModel(W, H, F, F, CX, CY);
-        SimulationConfig cfg = SimulationPresets.config(cam, 2, 1_000_000).gyroBiasDegPerS(3, -2, 1).build();
+        SimulationConfig cfg = SimulationPresets.config(cam, 2, 1_000_000).withGyroBiasDegPerS(3, -2, 1);
         CalibrationRecording rec = collect(new SyntheticDavis(cfg, SimulationPresets.paperFig4Scene(cam, 2),
                 new PanTiltRollMotion(AngleProfile.ZERO, AngleProfile.ZERO, AngleProfile.ZERO)).collect());
         MotionCalibration m = new MotionCalibrator(MotionCalibrator.Settings.defaults()).estimate(rec, start());
