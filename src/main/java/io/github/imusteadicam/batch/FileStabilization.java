@@ -96,7 +96,7 @@ public final class FileStabilization {
             throws IOException, StabilizationRefusedException {
         long start = System.nanoTime();
         List<String> notes = new ArrayList<>();
-        String inFormat = RecordingFormat.detect(in).formatName();
+        RecordingFormat inFormat = RecordingFormat.detect(in);
         RecordingFormat outFormat = RecordingFormat.byNameOrExtension(s.outputFormat(), out);
         long inBytes = Files.size(in);
         StabilizerConfig config;
@@ -204,7 +204,7 @@ public final class FileStabilization {
         }
     }
 
-    private static StabilizationSummary stabilize(Path in, Path temp, Path out, String inFormat, RecordingFormat outFormat,
+    private static StabilizationSummary stabilize(Path in, Path temp, Path out, RecordingFormat inFormat, RecordingFormat outFormat,
             long inBytes, StabilizerConfig config, Settings s, List<String> notes, long start,
             Map<CameraProvenance.Parameter, String> estimated, boolean pipelined) throws IOException, StabilizationRefusedException {
         // Every writer leaves events off the array out (a file cannot hold them), so the core neither
@@ -294,7 +294,7 @@ public final class FileStabilization {
             stats.eventsOut = crop.eventsKept();
             notes.add(crop.describe() + ": " + String.format(Locale.ROOT, "%,d", crop.eventsKept()) + " events written");
         }
-        return new StabilizationSummary(in, out, inFormat, outFormat.formatName(), inBytes, stats, passThrough - skipped, skipped,
+        return new StabilizationSummary(in, out, inFormat, outFormat, inBytes, stats, passThrough - skipped, skipped,
                 readNs, warpNs + timing[0], writeNs, System.nanoTime() - start, notes, config, estimated);
     }
 

@@ -71,7 +71,7 @@ public final class RunProvenance {
         CameraGeometry cam = config.camera();
         double[] b = config.biasDegPerS();
         Map<String, String> e = new LinkedHashMap<>();
-        e.put("input", in.getFileName() + " (" + info.format() + ", " + info.sensor() + " " + info.widthPx() + "x"
+        e.put("input", in.getFileName() + " (" + info.formatName() + ", " + info.sensor() + " " + info.widthPx() + "x"
                 + info.heightPx() + ")");
         e.put("camera", cam.widthPx() + "x" + cam.heightPx());
         e.put("camera.focalLengthPx", String.format(Locale.ROOT, "%.2f %.2f (%s)", cam.fxPx(), cam.fyPx(),

@@ -12,7 +12,6 @@ import io.github.imusteadicam.sim.SimulatedRecording;
  * (camera-frame axes), so that the demo's report runs through the same code as a file's.
  */
 public final class SimulatedRecordingReader implements RecordingReader {
-    public static final String FORMAT = "simulated";
     private static final long SLICE_US = 10_000;
 
     private final SimulatedRecording rec;
@@ -25,9 +24,9 @@ public final class SimulatedRecordingReader implements RecordingReader {
         this.info = infoFor(rec.camera(), sensorName);
     }
 
-    /** The header a simulated camera would write: its size, an IMU in camera axes, the 1000 deg/s scale. */
+    /** What a simulated camera would say: no file format, its size, an IMU in camera axes, 1000 deg/s scale. */
     public static RecordingInfo infoFor(CameraModel camera, String sensorName) {
-        return new RecordingInfo(FORMAT, sensorName, camera.widthPx(), camera.heightPx(), true, AxisMapping.IDENTITY,
+        return new RecordingInfo(null, sensorName, camera.widthPx(), camera.heightPx(), true, AxisMapping.IDENTITY,
                 32.8, 4096.0, "");
     }
 

@@ -3,6 +3,7 @@ package io.github.imusteadicam.batch;
 import io.github.imusteadicam.core.camera.CameraProvenance;
 import io.github.imusteadicam.core.StabilizerStats;
 import java.nio.file.Path;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.core.StabilizerConfig;
 import java.util.List;
 import java.util.Map;
@@ -29,8 +30,8 @@ import java.util.Map;
 public record StabilizationSummary(
         Path input,
         Path output,
-        String inputFormat,
-        String outputFormat,
+        RecordingFormat inputFormat,
+        RecordingFormat outputFormat,
         long inputBytes,
         StabilizerStats stats,
         long passThroughWritten,

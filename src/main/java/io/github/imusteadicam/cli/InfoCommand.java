@@ -62,7 +62,7 @@ public final class InfoCommand implements Callable<Integer> {
     private String text(RecordingSurvey s) {
         StringBuilder b = new StringBuilder();
         b.append(String.format(Locale.ROOT, "file        %s (%,d bytes)%n", input, s.fileBytes));
-        b.append(String.format(Locale.ROOT, "format      %s%n", s.info.format()));
+        b.append(String.format(Locale.ROOT, "format      %s%n", s.info.formatName()));
         b.append(String.format(Locale.ROOT, "sensor      %s, %d x %d px%n", s.info.sensor(), s.info.widthPx(), s.info.heightPx()));
         b.append(String.format(Locale.ROOT, "streams     events%s%s%n", s.info.hasImu() ? ", IMU (gyro axes " + s.info.gyroAxes() + ")" : ", no IMU",
                 s.passThroughByKind.isEmpty() ? "" : ", other: " + String.join(", ", s.passThroughByKind.keySet())));
@@ -135,7 +135,7 @@ public final class InfoCommand implements Callable<Integer> {
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("file", input.toString());
         m.put("fileBytes", s.fileBytes);
-        m.put("format", s.info.format());
+        m.put("format", s.info.formatName());
         m.put("sensor", s.info.sensor());
         m.put("widthPx", s.info.widthPx());
         m.put("heightPx", s.info.heightPx());

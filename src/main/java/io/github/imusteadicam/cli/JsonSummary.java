@@ -58,9 +58,9 @@ final class JsonSummary {
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("input", s.input().toString());
         m.put("output", s.output().toString());
-        m.put("inputFormat", s.inputFormat());
-        m.put("outputFormat", s.outputFormat());
-        m.put("formatChanged", !s.inputFormat().equals(s.outputFormat()));
+        m.put("inputFormat", s.inputFormat().formatName());
+        m.put("outputFormat", s.outputFormat().formatName());
+        m.put("formatChanged", s.inputFormat() != s.outputFormat());
         m.put("stats", stats(s.stats()));
         m.put("passThroughWritten", s.passThroughWritten());
         m.put("passThroughSkipped", s.passThroughSkipped());

@@ -13,7 +13,7 @@ final class SummaryText {
         StabilizerStats t = s.stats();
         StringBuilder b = new StringBuilder();
         b.append(String.format(Locale.ROOT, "%s -> %s (%s)%n", s.input(), s.output(),
-                s.inputFormat().equals(s.outputFormat()) ? s.outputFormat()
+                s.inputFormat() == s.outputFormat() ? s.outputFormat()
                         : s.outputFormat() + ", converted from " + s.inputFormat()));
         b.append(String.format(Locale.ROOT, "  events  %,d in, %,d out, %,d off-array (%.2f %%)%n", t.eventsIn, t.eventsOut,
                 t.offArray, t.eventsIn == 0 ? 0.0 : 100.0 * t.offArray / t.eventsIn));

@@ -42,5 +42,5 @@ public final class RecordingChunk {
      * format skips it and counts it); {@code kind} says what it is (e.g. "trigger", "frame", "aps",
      * "special"); {@code timestampUs} orders it among the events; {@code payload} is the format's own bytes.
      */
-    public record PassThrough(String format, String kind, int streamId, long timestampUs, byte[] payload) {}
+    public record PassThrough(RecordingFormat format, String kind, int streamId, long timestampUs, byte[] payload) {}
 }

@@ -17,7 +17,7 @@ import java.util.Locale;
  * give for it, and its reader and writer. The one place that maps a file or a name to a format.
  */
 public enum RecordingFormat {
-    AEDAT2(Aedat2Reader.FORMAT, Aedat2Reader.MAGIC, ".aedat", "aedat2.0", "aedat2", "2", "2.0") {
+    AEDAT2("AEDAT-2.0", Aedat2Reader.MAGIC, ".aedat", "aedat2.0", "aedat2", "2", "2.0") {
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
             return Aedat2Reader.open(file, options);
@@ -28,7 +28,7 @@ public enum RecordingFormat {
             return Aedat2Writer.create(out, info, provenance);
         }
     },
-    AEDAT3_1(Aedat3Reader.FORMAT, Aedat3Reader.MAGIC, ".aedat3", "aedat3.1", "aedat3", "3", "3.1") {
+    AEDAT3_1("AEDAT-3.1", Aedat3Reader.MAGIC, ".aedat3", "aedat3.1", "aedat3", "3", "3.1") {
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
             return Aedat3Reader.open(file, options);
@@ -39,7 +39,7 @@ public enum RecordingFormat {
             return Aedat3Writer.create(out, info, provenance);
         }
     },
-    AEDAT4(Aedat4Reader.FORMAT, "#!AER-DAT4.0", ".aedat4", "aedat4.0", "aedat4", "4", "4.0") {
+    AEDAT4("AEDAT-4.0", "#!AER-DAT4.0", ".aedat4", "aedat4.0", "aedat4", "4", "4.0") {
         /** The AEDAT-4 reader keeps its own chunking and takes only the salvage flag of {@code options}. */
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
@@ -64,7 +64,7 @@ public enum RecordingFormat {
         this.names = List.of(names);
     }
 
-    /** The name headers and summaries use: "AEDAT-2.0", "AEDAT-3.1", "AEDAT-4.0" ({@link RecordingInfo#format()}). */
+    /** The name summaries, reports and provenance print: "AEDAT-2.0", "AEDAT-3.1", "AEDAT-4.0". */
     public String formatName() {
         return formatName;
     }

@@ -5,7 +5,8 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 /**
  * What a recording's header says.
  *
- * @param format "AEDAT-2.0", "AEDAT-3.1" or "AEDAT-4.0"
+ * @param format the file's format; null for a recording made in memory (the simulator's), which
+ *     {@link #formatName()} calls "simulated"
  * @param sensor sensor or camera name as the header gives it (e.g. "DAVIS240C", "DAVIS346_00000002")
  * @param widthPx sensor width in pixels (0 when unknown)
  * @param heightPx sensor height in pixels (0 when unknown)
@@ -16,7 +17,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
  * @param headerText the header as text (AEDAT-2 comment lines, AEDAT-4 XML description), for {@code info}
  */
 public record RecordingInfo(
-        String format,
+        RecordingFormat format,
         String sensor,
         int widthPx,
         int heightPx,
@@ -24,4 +25,10 @@ public record RecordingInfo(
         AxisMapping gyroAxes,
         double gyroLsbPerDegPerS,
         double accelLsbPerG,
-        String headerText) {}
+        String headerText) {
+
+    /** The format as summaries, reports and provenance print it: "AEDAT-2.0" etc., or "simulated". */
+    public String formatName() {
+        return format != null ? format.formatName() : "simulated";
+    }
+}

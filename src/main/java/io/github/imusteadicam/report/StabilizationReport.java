@@ -227,7 +227,7 @@ public final class StabilizationReport {
             }
             m.put("inputProvenance", entries);
         }
-        m.put("format", r.info.format());
+        m.put("format", r.info.formatName());
         m.put("sensor", r.info.sensor());
         m.put("events", r.events);
         m.put("truncatedAtEventLimit", r.truncated);

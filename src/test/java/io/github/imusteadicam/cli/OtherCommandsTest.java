@@ -19,6 +19,7 @@ class OtherCommandsTest {
         CliRun r = CliRun.of("info", "--json", CliRun.translBoxes().toString());
         assertEquals(0, r.exitCode(), r.toString());
         String j = r.out();
+        assertTrue(j.contains("\"format\": \"AEDAT-2.0\""), j);
         assertTrue(j.contains("\"events\": 162771"), j);
         assertTrue(j.contains("\"imuSamples\": 4833"), j);
         assertTrue(j.contains("\"droppedIncompleteImuSamples\": 1"), j);
@@ -30,6 +31,7 @@ class OtherCommandsTest {
     void infoTextSaysWhatTheVerdictCannotSee() {
         CliRun r = CliRun.of("info", CliRun.translBoxes().toString());
         assertEquals(0, r.exitCode(), r.toString());
+        assertTrue(r.out().contains("\nformat      AEDAT-2.0\n"), r.out());
         assertTrue(r.out().contains("162,771 (82,944 ON, 79,827 OFF)"), r.out());
         assertTrue(r.out().matches("(?s).*camera x +3\\.505 +0\\.123 +3\\.110 +3\\.872.*"), r.out());
         assertTrue(r.out().contains("a steady pan at constant rate looks like a bias"), r.out());

@@ -38,6 +38,7 @@ class ReportProvenanceTest {
         assertEquals("steadicam report " + sim + " -o " + dir + " --focal-mm 6 --bias 2,0,0", p.get("command").getAsString());
         assertTrue(p.get("created").getAsString().matches("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ"), p.toString());
         assertEquals("shake.aedat4 (AEDAT-4.0, DAVIS240C 240x180)", p.get("input").getAsString());
+        assertEquals("AEDAT-4.0", m.get("format").getAsString(), "the format as the input's summary names it");
         // 6 mm / 18.5 um = 324.32 px, given by the user; the centre is the default; the bias the user's
         assertEquals("324.32 324.32 (" + USER + ": --focal-mm 6.0)", p.get("camera.focalLengthPx").getAsString());
         assertEquals("119.50 89.50 (" + DEFAULT + ": array centre)", p.get("camera.principalPointPx").getAsString());
@@ -75,5 +76,6 @@ class ReportProvenanceTest {
         JsonObject m = JsonParser.parseString(Files.readString(dir.resolve("metrics.json"))).getAsJsonObject();
         assertFalse(m.has("inputProvenance"), m.keySet().toString());
         assertEquals(in.getFileName() + " (AEDAT-2.0, DAVIS240C 240x180)", m.getAsJsonObject("provenance").get("input").getAsString());
+        assertEquals("AEDAT-2.0", m.get("format").getAsString());
     }
 }

@@ -75,7 +75,7 @@ final class FuzzReading {
     }
 
     /** A DAVIS-like description of a synthetic recording, for the seed files. */
-    static RecordingInfo info(String format, String sensor, int w, int h, AxisMapping axes) {
+    static RecordingInfo info(RecordingFormat format, String sensor, int w, int h, AxisMapping axes) {
         return new RecordingInfo(format, sensor, w, h, true, axes, 32.8, 4096, "");
     }
 }

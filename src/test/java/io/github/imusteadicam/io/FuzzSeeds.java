@@ -38,15 +38,15 @@ final class FuzzSeeds {
     }
 
     static byte[] aedat2() throws IOException {
-        return write(FuzzReading.info(Aedat2Reader.FORMAT, "DAVIS240C", 240, 180, AxisMapping.DAVIS_RAW), "aedat2", null);
+        return write(FuzzReading.info(RecordingFormat.AEDAT2, "DAVIS240C", 240, 180, AxisMapping.DAVIS_RAW), "aedat2", null);
     }
 
     static byte[] aedat3() throws IOException {
-        return write(FuzzReading.info(Aedat3Reader.FORMAT, "DAVIS240C", 240, 180, AxisMapping.DV_AEDAT4), "aedat3", null);
+        return write(FuzzReading.info(RecordingFormat.AEDAT3_1, "DAVIS240C", 240, 180, AxisMapping.DV_AEDAT4), "aedat3", null);
     }
 
     static byte[] aedat4(Aedat4Compression c) throws IOException {
-        return write(FuzzReading.info(Aedat4Reader.FORMAT, "DAVIS346", 346, 260, AxisMapping.DV_AEDAT4), "aedat4", c);
+        return write(FuzzReading.info(RecordingFormat.AEDAT4, "DAVIS346", 346, 260, AxisMapping.DV_AEDAT4), "aedat4", c);
     }
 
     private static byte[] write(RecordingInfo info, String format, Aedat4Compression c) throws IOException {

@@ -18,7 +18,7 @@ class ImuAxesAcrossFormatsTest {
 
     @Test
     void cameraFrameImuSurvivesEveryFormat() throws IOException {
-        RecordingInfo info = new RecordingInfo("SIM", "DAVIS240C", 240, 180, true, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(null, "DAVIS240C", 240, 180, true, AxisMapping.IDENTITY, 0, 0, "");
         for (String ext : new String[] {".aedat", ".aedat3", ".aedat4"}) {
             Path f = dir.resolve("imu" + ext);
             try (RecordingWriter w = RecordingFiles.create(f, info, null)) {

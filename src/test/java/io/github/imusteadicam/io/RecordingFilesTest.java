@@ -53,9 +53,9 @@ class RecordingFilesTest {
         }
         assertEquals(RecordingFormat.AEDAT3_1, RecordingFormat.byName(" aedat_3.1 "));
         assertEquals(RecordingFormat.AEDAT4, RecordingFormat.byName("4"));
-        assertEquals(Aedat2Reader.FORMAT, RecordingFormat.AEDAT2.formatName());
-        assertEquals(Aedat3Reader.FORMAT, RecordingFormat.AEDAT3_1.formatName());
-        assertEquals(Aedat4Reader.FORMAT, RecordingFormat.AEDAT4.formatName());
+        assertEquals("AEDAT-2.0", RecordingFormat.AEDAT2.formatName());
+        assertEquals("AEDAT-3.1", RecordingFormat.AEDAT3_1.formatName());
+        assertEquals("AEDAT-4.0", RecordingFormat.AEDAT4.formatName());
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> RecordingFormat.byName("aedat5"));
         assertEquals("unknown recording format 'aedat5' (known: AEDAT-2.0, AEDAT-3.1, AEDAT-4.0)", e.getMessage());
         assertTrue(assertThrows(IllegalArgumentException.class, () -> RecordingFormat.forExtension(Path.of("a.dat")))
@@ -77,7 +77,7 @@ class RecordingFilesTest {
 
     @Test
     void writerByExtensionOrFormatName() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "DAVIS240C", 240, 180, true, AxisMapping.DAVIS_RAW, 32.8, 4096,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "DAVIS240C", 240, 180, true, AxisMapping.DAVIS_RAW, 32.8, 4096,
                 "");
         try (RecordingWriter w = RecordingFiles.create(dir.resolve("o.aedat"), info, null)) {
             assertInstanceOf(Aedat2Writer.class, w);
@@ -97,7 +97,7 @@ class RecordingFilesTest {
 
     @Test
     void aedat2WriterRejectsSensorsWithoutAJaerLayout() {
-        RecordingInfo info = new RecordingInfo("AEDAT-4.0", "DVXplorer_DXA00093", 640, 480 + 1, true,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT4, "DVXplorer_DXA00093", 640, 480 + 1, true,
                 AxisMapping.DV_AEDAT4, 0, 0, "");
         assertThrows(IllegalArgumentException.class, () -> Aedat2Writer.create(dir.resolve("z.aedat"), info));
     }

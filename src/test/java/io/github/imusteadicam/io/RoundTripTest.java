@@ -101,7 +101,7 @@ public class RoundTripTest {
         copy(Aedat2Reader.open(TestFiles.translBoxes()), RecordingFiles.create(out3, readInfo(TestFiles.translBoxes()), null));
         RecordingContents back3;
         try (RecordingReader r = RecordingFiles.open(out3)) {
-            assertEquals("AEDAT-3.1", r.info().format());
+            assertEquals(RecordingFormat.AEDAT3_1, r.info().format());
             assertEquals("DAVIS240C", r.info().sensor());
             assertEquals(240, r.info().widthPx());
             assertSame(AxisMapping.DV_AEDAT4, r.info().gyroAxes());
@@ -185,7 +185,7 @@ public class RoundTripTest {
 
     @Test
     void offArrayEventsAreSkippedByWriters() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-4.0", "DAVIS346_00000002", 346, 260, true, AxisMapping.DV_AEDAT4,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT4, "DAVIS346_00000002", 346, 260, true, AxisMapping.DV_AEDAT4,
                 0, 0, "");
         RecordingChunk c = new RecordingChunk(4, 1);
         c.events.add(1, 0, 0, true);

@@ -8,6 +8,7 @@ import io.github.imusteadicam.io.ByteViews;
 import io.github.imusteadicam.io.ChannelInput;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -56,7 +57,6 @@ import java.util.regex.Pattern;
  * before them was delivered: the read that meets one returns what it has, the next read throws.
  */
 public final class Aedat2Reader implements RecordingReader {
-    public static final String FORMAT = "AEDAT-2.0";
     public static final String MAGIC = "#!AER-DAT2.0";
 
     /** The MPU-6150 scales selectable in jAER (ImuGyroScale, ImuAccelScale). */
@@ -195,7 +195,7 @@ public final class Aedat2Reader implements RecordingReader {
         accelLsb = a;
         imuScaleSource = src;
         String simpleName = chip.substring(chip.lastIndexOf('.') + 1);
-        info = new RecordingInfo(FORMAT, simpleName, model.widthPx, model.heightPx, model.hasImu,
+        info = new RecordingInfo(RecordingFormat.AEDAT2, simpleName, model.widthPx, model.heightPx, model.hasImu,
                 AxisMapping.DAVIS_RAW, g, a, header);
     }
 
@@ -599,7 +599,8 @@ public final class Aedat2Reader implements RecordingReader {
 
     private void flushRun(RecordingChunk chunk) {
         if (runLen != 0) {
-            chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, runKind, 0, runTsUs, Arrays.copyOf(runBytes, runLen)));
+            chunk.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT2, runKind, 0, runTsUs,
+                    Arrays.copyOf(runBytes, runLen)));
             runLen = 0;
         }
     }

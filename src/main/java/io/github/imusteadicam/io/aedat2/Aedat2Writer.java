@@ -10,6 +10,7 @@ import io.github.imusteadicam.io.ChannelOutput;
 import io.github.imusteadicam.io.ImuAxisConversion;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingWriter;
 import java.io.IOException;
@@ -52,7 +53,7 @@ public final class Aedat2Writer implements RecordingWriter {
     private Aedat2Writer(Path out, RecordingInfo info, Provenance provenance) throws IOException {
         String chipLine = null;
         SensorPreset model = null;
-        if (Aedat2Reader.FORMAT.equals(info.format()) && info.headerText() != null) {
+        if (info.format() == RecordingFormat.AEDAT2 && info.headerText() != null) {
             // keep the exact AEChip class of an AEDAT-2 source (e.g. Davis346red)
             for (String line : info.headerText().split("\n")) {
                 String l = line.length() > 1 ? line.substring(1).trim() : "";
@@ -127,7 +128,7 @@ public final class Aedat2Writer implements RecordingWriter {
 
     /** The header lines of an AEDAT-2 source after its magic line, each ended by CR LF; "" for other sources. */
     private static String keptHeader(RecordingInfo info) {
-        if (!Aedat2Reader.FORMAT.equals(info.format()) || info.headerText() == null) {
+        if (info.format() != RecordingFormat.AEDAT2 || info.headerText() == null) {
             return "";
         }
         StringBuilder b = new StringBuilder(info.headerText().length() + 256);
@@ -185,7 +186,7 @@ public final class Aedat2Writer implements RecordingWriter {
     }
 
     private static boolean isOwn(RecordingChunk.PassThrough p) {
-        return Aedat2Reader.FORMAT.equals(p.format()) && p.payload() != null && (p.payload().length & 7) == 0;
+        return p.format() == RecordingFormat.AEDAT2 && p.payload() != null && (p.payload().length & 7) == 0;
     }
 
     /** Writes events from {@code i} while their timestamp is below {@code tEnd}; returns the next index. */

@@ -7,6 +7,7 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.ChannelInput;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -49,7 +50,6 @@ import java.util.regex.Pattern;
  * worth of records, everything staged is released and that stream no longer holds the others back.
  */
 public final class Aedat3Reader implements RecordingReader {
-    public static final String FORMAT = "AEDAT-3.1";
     public static final String MAGIC = "#!AER-DAT3.1";
     static final String END_HEADER = "#!END-HEADER";
     static final int PACKET_HEADER_BYTES = 28;
@@ -138,7 +138,8 @@ public final class Aedat3Reader implements RecordingReader {
             h = model.heightPx;
         }
         boolean imu = model == null || model.hasImu;
-        info = new RecordingInfo(FORMAT, sensor, w, h, imu, AxisMapping.DV_AEDAT4, 0, 0, String.join("\n", lines));
+        info = new RecordingInfo(RecordingFormat.AEDAT3_1, sensor, w, h, imu, AxisMapping.DV_AEDAT4, 0, 0,
+                String.join("\n", lines));
         imuExpected = imu;
     }
 
@@ -549,7 +550,7 @@ public final class Aedat3Reader implements RecordingReader {
                 .putInt(k).putInt(k).putInt(valid);
         w.put(b.array(), b.arrayOffset() + p, bytes);
         long t = ((long) tsOverflow << 31) | (b.getInt(p + tsOffset) & 0x7FFFFFFFL);
-        chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, typeName(type), source, t, payload));
+        chunk.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT3_1, typeName(type), source, t, payload));
         b.position(p + bytes);
         remaining -= k;
         return k;

@@ -9,6 +9,7 @@ import io.github.imusteadicam.io.ChannelOutput;
 import io.github.imusteadicam.io.ImuAxisConversion;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingWriter;
 import java.io.IOException;
@@ -45,7 +46,7 @@ public final class Aedat3Writer implements RecordingWriter {
         }
         String name = model != null ? model.caerName : info.sensor() == null || info.sensor().isBlank()
                 ? "UNKNOWN" : info.sensor().trim();
-        if (Aedat3Reader.FORMAT.equals(info.format()) && model != null && SensorPreset.aedatByName(info.sensor()) == model) {
+        if (info.format() == RecordingFormat.AEDAT3_1 && model != null && SensorPreset.aedatByName(info.sensor()) == model) {
             name = info.sensor().trim(); // keep e.g. DAVIS346Cbsi as cAER wrote it
         }
         widthPx = model != null ? model.widthPx : info.widthPx();
@@ -87,7 +88,7 @@ public final class Aedat3Writer implements RecordingWriter {
         writeImu(chunk.imu);
         for (RecordingChunk.PassThrough p : chunk.passThrough) {
             byte[] b = p.payload();
-            if (Aedat3Reader.FORMAT.equals(p.format()) && b != null && b.length >= Aedat3Reader.PACKET_HEADER_BYTES) {
+            if (p.format() == RecordingFormat.AEDAT3_1 && b != null && b.length >= Aedat3Reader.PACKET_HEADER_BYTES) {
                 output.writeBytes(b);
             } else {
                 skippedPassThrough++;

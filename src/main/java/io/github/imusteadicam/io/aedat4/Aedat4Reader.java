@@ -6,6 +6,7 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.ByteViews;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -51,7 +52,6 @@ import java.util.Map;
  * the following {@link #read} throws.
  */
 public final class Aedat4Reader implements RecordingReader {
-    public static final String FORMAT = "AEDAT-4.0";
     static final byte[] MAGIC = "#!AER-DAT4.0\r\n".getBytes(StandardCharsets.US_ASCII);
     /** Larger header lengths or packet sizes are taken as damage. */
     private static final int MAX_HEADER_BYTES = 64 * 1024 * 1024;
@@ -194,7 +194,7 @@ public final class Aedat4Reader implements RecordingReader {
         }
         int w = eventStream != null ? eventStream.sizeX() : 0;
         int hPx = eventStream != null ? eventStream.sizeY() : 0;
-        info = new RecordingInfo(FORMAT, sensor, w, hPx, hasImu, AxisMapping.DV_AEDAT4, 0, 0, xml);
+        info = new RecordingInfo(RecordingFormat.AEDAT4, sensor, w, hPx, hasImu, AxisMapping.DV_AEDAT4, 0, 0, xml);
         codec = new Aedat4PayloadCodec(compression);
     }
 
@@ -347,7 +347,7 @@ public final class Aedat4Reader implements RecordingReader {
                 content = decodeTriggers(chunk, streamId);
             } else {
                 long t = Aedat4Stream.FRAME.equals(id) ? flat.longField(flat.root(4), 0, 0) : -1;
-                chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT,
+                chunk.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT4,
                         Aedat4Stream.FRAME.equals(id) ? "frame" : "packet", streamId, t, Arrays.copyOf(raw.buf, flat.limit)));
                 content = true;
             }
@@ -447,7 +447,7 @@ public final class Aedat4Reader implements RecordingReader {
         int base = chunk.passThrough.size();
         for (int i = 0; i < n; i++) {
             int e = flat.tableAt(v + 4 + 4 * i, "trigger " + i);
-            chunk.passThrough.add(new RecordingChunk.PassThrough(FORMAT, "trigger", streamId,
+            chunk.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT4, "trigger", streamId,
                     flat.longField(e, 0, 0), new byte[] {flat.byteField(e, 1)}));
         }
         return chunk.passThrough.size() > base;

@@ -7,6 +7,7 @@ import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.ImuAxisConversion;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingWriter;
 import java.io.IOException;
@@ -26,7 +27,7 @@ import java.util.Map;
  * description XML, compressed packets, and at close the trailing FileDataTable (dv-processing seeks with
  * it) whose position is then patched into the IOHeader.
  *
- * <p>Streams: when the {@link RecordingInfo} comes from an AEDAT 4.0 file ({@code format} "AEDAT-4.0"
+ * <p>Streams: when the {@link RecordingInfo} comes from an AEDAT 4.0 file ({@code format} AEDAT4
  * and its XML in {@code headerText}), its streams, ids and attributes are kept (only the compression
  * attribute is changed), so frames and other pass-through packets go back into their own streams.
  * Otherwise the file gets the streams dv-processing's MonoCameraWriter writes: 0 events (EVTS, sizeX,
@@ -186,7 +187,7 @@ public final class Aedat4Writer implements RecordingWriter {
     }
 
     private static List<Aedat4Stream> adoptStreams(RecordingInfo info, Aedat4Compression c) {
-        if (!Aedat4Reader.FORMAT.equals(info.format()) || info.headerText() == null || info.headerText().isBlank()) {
+        if (info.format() != RecordingFormat.AEDAT4 || info.headerText() == null || info.headerText().isBlank()) {
             return null;
         }
         List<Aedat4Stream> streams;
@@ -226,7 +227,7 @@ public final class Aedat4Writer implements RecordingWriter {
         writeEvents(chunk.events);
         writeImu(chunk.imu);
         for (RecordingChunk.PassThrough p : chunk.passThrough) {
-            if (!Aedat4Reader.FORMAT.equals(p.format())) {
+            if (p.format() != RecordingFormat.AEDAT4) {
                 skipped++;
             } else if ("trigger".equals(p.kind()) && p.payload() != null && p.payload().length == 1) {
                 addTrigger(p.timestampUs(), p.payload()[0]);

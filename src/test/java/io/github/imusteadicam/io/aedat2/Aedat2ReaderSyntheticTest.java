@@ -15,6 +15,7 @@ import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingContents;
 import io.github.imusteadicam.io.RecordingFiles;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.io.RoundTripTest;
@@ -208,7 +209,7 @@ public class Aedat2ReaderSyntheticTest {
             assertEquals(2, all.passThrough.size());
             RecordingChunk.PassThrough s = all.passThrough.get(0);
             assertEquals("special", s.kind());
-            assertEquals("AEDAT-2.0", s.format());
+            assertEquals(RecordingFormat.AEDAT2, s.format());
             assertEquals(11, s.timestampUs());
             assertEquals(8, s.payload().length);
             RecordingChunk.PassThrough a = all.passThrough.get(1);

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingContents;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.TestFiles;
 import java.nio.file.Path;
@@ -48,7 +49,7 @@ class Aedat2ReaderTranslBoxesTest {
 
     @Test
     void headerInfo() {
-        assertEquals("AEDAT-2.0", info.format());
+        assertEquals(RecordingFormat.AEDAT2, info.format());
         assertEquals("DAVIS240C", info.sensor());
         assertEquals(240, info.widthPx());
         assertEquals(180, info.heightPx());

@@ -14,6 +14,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.ReaderOptions;
 import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingContents;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.aedat2.Aedat2ReaderSyntheticTest;
@@ -64,7 +65,7 @@ public class Aedat3ReaderTest {
         Path f = write(dir, "a.aedat3", HEADER, body());
         try (Aedat3Reader r = Aedat3Reader.open(f)) {
             RecordingInfo info = r.info();
-            assertEquals("AEDAT-3.1", info.format());
+            assertEquals(RecordingFormat.AEDAT3_1, info.format());
             assertEquals("DAVIS346B", info.sensor());
             assertEquals(346, info.widthPx());
             assertEquals(260, info.heightPx());
@@ -90,7 +91,7 @@ public class Aedat3ReaderTest {
             assertEquals(1, all.passThrough.size());
             RecordingChunk.PassThrough p = all.passThrough.get(0);
             assertEquals("special", p.kind());
-            assertEquals("AEDAT-3.1", p.format());
+            assertEquals(RecordingFormat.AEDAT3_1, p.format());
             assertEquals(210, p.timestampUs());
             assertEquals(28 + 8, p.payload().length);
             assertEquals(Files.size(f), r.position());

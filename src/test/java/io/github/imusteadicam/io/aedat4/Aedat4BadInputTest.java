@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -166,7 +167,7 @@ class Aedat4BadInputTest {
     /** Rule: timestamps of the event stream must not decrease, across packets too; equal ones are fine. */
     @Test
     void eventTimestampsGoingBack() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "S", 100, 100, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "S", 100, 100, false, AxisMapping.IDENTITY, 0, 0, "");
         Path ok = tmp.resolve("order.aedat4");
         try (RecordingWriter w = Aedat4Writer.create(ok, info,
                 new Aedat4Writer.Options().compression(Aedat4Compression.NONE).eventsPerPacket(100))) {

@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.github.luben.zstd.Zstd;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingFormatException;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
@@ -122,7 +123,7 @@ class Aedat4DecompressionCapTest {
     /** A recording of 100,000 pseudo-random events in one packet: its payload has room for a bomb. */
     private Path recording(Aedat4Compression compression) throws Exception {
         Path f = tmp.resolve("big-" + compression + ".aedat4");
-        RecordingInfo info = new RecordingInfo("AEDAT-4.0", "DAVIS346", 346, 260, false, AxisMapping.DV_AEDAT4, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT4, "DAVIS346", 346, 260, false, AxisMapping.DV_AEDAT4, 0, 0, "");
         Random rnd = new Random(13);
         try (RecordingWriter w = Aedat4Writer.create(f, info,
                 new Aedat4Writer.Options().compression(compression).eventsPerPacket(200_000))) {

@@ -5,6 +5,7 @@ import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import io.github.imusteadicam.io.Provenance;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.io.RecordingWriter;
@@ -52,7 +53,7 @@ public final class Aedat4InteropExport {
 
     /** A recording from another format: the MonoCameraWriter-like layout and every IMU field non-trivial. */
     private static void synthetic(Path outDir, String name) throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "DAVIS240C_SYNTH", 240, 180, true,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "DAVIS240C_SYNTH", 240, 180, true,
                 AxisMapping.DAVIS_RAW, 32.8, 4096, "");
         Path out = outDir.resolve(name + ".aedat4");
         try (RecordingWriter w = Aedat4Writer.create(out, info, new Aedat4Writer.Options().provenance(provenance(name)))) {
@@ -69,7 +70,7 @@ public final class Aedat4InteropExport {
                     float a = (float) Math.sin(n * 0.01);
                     c.imu.add(t0 + n * 1000, 10f * a, -3.25f + a, 1e-3f * n, 0.01f * a, -1f + 0.001f * a, 0.02f, 35.5f + a);
                 }
-                c.passThrough.add(new RecordingChunk.PassThrough(Aedat4Reader.FORMAT, "trigger", 2, t0 + k * 100_000L,
+                c.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT4, "trigger", 2, t0 + k * 100_000L,
                         new byte[] {(byte) (1 + k % 3)}));
                 w.write(c);
             }

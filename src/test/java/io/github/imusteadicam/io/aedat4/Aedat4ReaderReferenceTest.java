@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -137,7 +138,7 @@ class Aedat4ReaderReferenceTest {
     }
 
     private static void assertInfo(Aedat4Summary s, String sensor, int w, int h) {
-        assertEquals("AEDAT-4.0", s.info.format());
+        assertEquals(RecordingFormat.AEDAT4, s.info.format());
         assertEquals(sensor, s.info.sensor());
         assertEquals(w, s.info.widthPx());
         assertEquals(h, s.info.heightPx());

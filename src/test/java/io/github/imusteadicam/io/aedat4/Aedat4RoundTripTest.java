@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
 import io.github.imusteadicam.io.RecordingWriter;
@@ -68,7 +69,7 @@ class Aedat4RoundTripTest {
     /** A recording from another format gets dv-processing's stream layout: 0 events, 1 imu, 2 triggers. */
     @Test
     void otherFormatsGetTheMonoCameraLayout() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "DAVIS240C", 240, 180, true, AxisMapping.DAVIS_RAW,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "DAVIS240C", 240, 180, true, AxisMapping.DAVIS_RAW,
                 32.8, 4096, "#!AER-DAT2.0\n");
         Path out = tmp.resolve("fresh.aedat4");
         RecordingChunk c = new RecordingChunk(16, 16);
@@ -78,7 +79,7 @@ class Aedat4RoundTripTest {
         for (int i = 0; i < 10; i++) {
             c.imu.add(1_000_000L + i * 300L, 1.5f * i, -2f, 0.25f, 0f, -1f, 0.125f, 30f);
         }
-        c.passThrough.add(new RecordingChunk.PassThrough("AEDAT-2.0", "special", 0, 1_000_100L, new byte[8]));
+        c.passThrough.add(new RecordingChunk.PassThrough(RecordingFormat.AEDAT2, "special", 0, 1_000_100L, new byte[8]));
         try (RecordingWriter w = Aedat4Writer.create(out, info)) {
             w.write(c);
             assertEquals(1, w.skippedPassThrough(), "the AEDAT-2 special event is skipped and counted");
@@ -132,7 +133,7 @@ class Aedat4RoundTripTest {
 
     @Test
     void eventsOffTheArrayAreLeftOutAndCountedLikeTheOtherWriters() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 8, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "X", 10, 8, false, AxisMapping.IDENTITY, 0, 0, "");
         RecordingChunk c = new RecordingChunk(8, 0);
         c.events.add(100, 0, 0, true);
         c.events.add(101, 10, 3, true);  // x = width: off
@@ -160,7 +161,7 @@ class Aedat4RoundTripTest {
 
     @Test
     void writerRejectsEventsOutOfTimeOrder() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
         RecordingChunk c = new RecordingChunk(4, 0);
         c.events.add(100, 1, 1, true);
         c.events.add(99, 1, 1, true);
@@ -172,7 +173,7 @@ class Aedat4RoundTripTest {
 
     @Test
     void writerRejectsEventsOutOfTimeOrderAcrossPacketsAndChunks() throws Exception {
-        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT2, "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
         RecordingChunk c = new RecordingChunk(8, 0);
         for (int t = 100; t < 106; t++) {
             c.events.add(t, 1, 1, true);
@@ -201,7 +202,7 @@ class Aedat4RoundTripTest {
         c.events.add(100, 5, 5, true);
         c.events.add(101, 40_000, 5, true);
         c.events.add(102, 5, -70_000, true);
-        RecordingInfo known = new RecordingInfo("AEDAT-2.0", "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
+        RecordingInfo known = new RecordingInfo(RecordingFormat.AEDAT2, "X", 10, 10, false, AxisMapping.IDENTITY, 0, 0, "");
         Path out = tmp.resolve("known.aedat4");
         try (Aedat4Writer w = Aedat4Writer.create(out, known, new Aedat4Writer.Options())) {
             w.write(c);

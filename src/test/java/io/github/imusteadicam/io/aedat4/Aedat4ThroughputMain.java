@@ -2,6 +2,7 @@ package io.github.imusteadicam.io.aedat4;
 
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.io.RecordingChunk;
+import io.github.imusteadicam.io.RecordingFormat;
 import io.github.imusteadicam.io.RecordingInfo;
 import io.github.imusteadicam.io.RecordingReader;
 import java.nio.file.Files;
@@ -23,7 +24,7 @@ public final class Aedat4ThroughputMain {
         Aedat4Content src = Aedat4Content.read(io.github.imusteadicam.TestData.find(Aedat4SharedData.AESTREAM)
                 .orElseThrow(() -> new java.io.IOException("missing " + Aedat4SharedData.AESTREAM)));
         long span = src.events.timestampUs[src.events.size - 1] - src.events.timestampUs[0] + 1;
-        RecordingInfo info = new RecordingInfo("AEDAT-4.0", src.info.sensor(), 346, 260, true, AxisMapping.DV_AEDAT4, 0, 0,
+        RecordingInfo info = new RecordingInfo(RecordingFormat.AEDAT4, src.info.sensor(), 346, 260, true, AxisMapping.DV_AEDAT4, 0, 0,
                 src.info.headerText());
         try (Aedat4Writer w = Aedat4Writer.create(big, info, new Aedat4Writer.Options())) {
             RecordingChunk c = new RecordingChunk(src.events.size, src.imu.size);
