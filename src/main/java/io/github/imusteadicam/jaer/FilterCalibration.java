@@ -30,11 +30,14 @@ final class FilterCalibration {
     private final CameraCalibrationInForce camera;
     /** The calibration file's path as the GUI shows it (the calibration itself is in {@link #camera}). */
     private volatile String file = "";
+    /** How long Calibrate From Motion collects, s (a preference, GUI thread). */
+    private volatile float motionSeconds;
     private String text = "not calibrated";
 
     /** Restores the stored bias and camera calibration of {@code filter}, whose keys start with {@code keyHeader}. */
     FilterCalibration(EventFilter filter, String keyHeader) {
         this.filter = filter;
+        motionSeconds = filter.getFloat("motionCalibrationSeconds", 5f);
         // Read past EventFilter.getFloat: what that records is what jAER's Defaults button clears, and the
         // calibration is a measurement of this camera, not a setting (EraseCalibration forgets it).
         for (int i = 0; i < 3; i++) {
@@ -82,6 +85,19 @@ final class FilterCalibration {
         return c;
     }
 
+    float motionSeconds() {
+        return motionSeconds;
+    }
+
+    /** Sets, stores and shows how long Calibrate From Motion collects, clamped to its range (not a number: unchanged). */
+    void setMotionSeconds(float seconds) {
+        float old = motionSeconds;
+        float v = Float.isFinite(seconds) ? SteadicamSettings.RANGES.get("motionCalibrationSeconds").clamp(seconds) : old;
+        motionSeconds = v;
+        filter.putFloat("motionCalibrationSeconds", v);
+        filter.getSupport().firePropertyChange("motionCalibrationSeconds", old, v);
+    }
+
     /** The DV calibration file in force as the GUI shows it ("" for none; any thread). */
     String file() {
         return file;
@@ -98,12 +114,14 @@ final class FilterCalibration {
         return run != null ? run.text() : text;
     }
 
-    /** The calibration line of the overlay: {@link #text} with the gyro samples the IMU side skipped as unusable. */
+    /** The calibration line of the overlay: {@link #text}, with the gyro samples skipped as unusable while a run collects. */
     String overlayLine(PacketStabilizer engine) {
         CalibrationRun<?> run = engine.calibrationRun;
+        if (run == null) {
+            return text;
+        }
         long unusable = engine.stabilizer().imuCheck().unusable();
-        return run == null ? text : run.text() + (unusable == 0 ? ""
-                : String.format(Locale.ROOT, "; %,d unusable gyro samples skipped", unusable));
+        return run.text() + (unusable == 0 ? "" : String.format(Locale.ROOT, "; %,d unusable gyro samples skipped", unusable));
     }
 
     /** jAER's Defaults button leaves the calibration alone: the line says so (any thread); returns the sentence. */

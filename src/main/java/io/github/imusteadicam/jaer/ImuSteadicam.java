@@ -46,7 +46,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     private final FilterSettings settings = new FilterSettings(this, faults);
     private final FilterCalibration calibration;
     private final EngineControl engines;
-    private volatile float motionCalibrationSeconds;
     private final FilterStatus status = new FilterStatus();
     private final TransformOverlay overlay = new TransformOverlay();
     private final PanelStatusField statusField = new PanelStatusField(this);
@@ -57,7 +56,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     public ImuSteadicam(AEChip chip) {
         super(chip);
         readDisplaySwitches();
-        motionCalibrationSeconds = getFloat("motionCalibrationSeconds", 5f);
         calibration = new FilterCalibration(this, prefsKeyHeader());
         engines = new EngineControl(settings::get, calibration);
         FilterTooltips.install(this);
@@ -459,15 +457,11 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     }
 
     public float getMotionCalibrationSeconds() {
-        return motionCalibrationSeconds;
+        return calibration.motionSeconds();
     }
 
     public void setMotionCalibrationSeconds(float seconds) {
-        float old = motionCalibrationSeconds;
-        float v = Float.isFinite(seconds) ? clamp("motionCalibrationSeconds", seconds) : old;
-        motionCalibrationSeconds = v;
-        putFloat("motionCalibrationSeconds", v);
-        getSupport().firePropertyChange("motionCalibrationSeconds", old, v);
+        calibration.setMotionSeconds(seconds);
     }
 
     public void doEraseCalibration() {

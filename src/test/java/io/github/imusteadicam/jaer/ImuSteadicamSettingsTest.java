@@ -58,6 +58,7 @@ class ImuSteadicamSettingsTest {
         f.setLateEvents(LateEventPolicy.BUFFER);
         f.setBufferLimitMs(40);
         f.setCalibrationSamples(333);
+        f.setMotionCalibrationSeconds(7.5f);
         ImuSteadicam g = new ImuSteadicam(chip);
         assertEquals(250, g.getTauPanTiltMs());
         assertEquals(750, g.getTauRollMs());
@@ -71,6 +72,7 @@ class ImuSteadicamSettingsTest {
         assertEquals(LateEventPolicy.BUFFER, g.getLateEvents());
         assertEquals(40, g.getBufferLimitMs());
         assertEquals(333, g.getCalibrationSamples());
+        assertEquals(7.5f, g.getMotionCalibrationSeconds());
         assertEquals("12.0", g.getPrefs().get("ImuSteadicam.lensFocalLengthMm", null));
         assertEquals("PAPER", g.getPrefs().get("ImuSteadicam.warpModel", null));
     }
@@ -86,7 +88,12 @@ class ImuSteadicamSettingsTest {
         assertEquals(1f, f.getResetLimitDeg());
         f.setCalibrationSamples(1);
         assertEquals(2, f.getCalibrationSamples());
-        assertTrue(fired.containsAll(Set.of("lensFocalLengthMm", "resetLimitDeg", "calibrationSamples")), fired.toString());
+        f.setMotionCalibrationSeconds(60);
+        assertEquals(10f, f.getMotionCalibrationSeconds());
+        f.setMotionCalibrationSeconds(Float.NaN);
+        assertEquals(10f, f.getMotionCalibrationSeconds(), "not a number leaves it as it was");
+        assertTrue(fired.containsAll(Set.of("lensFocalLengthMm", "resetLimitDeg", "calibrationSamples", "motionCalibrationSeconds")),
+                fired.toString());
     }
 
     @Test
