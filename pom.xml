@@ -29,6 +29,7 @@
     <jmh.version>1.37</jmh.version>
     <hipparchus.version>3.1</hipparchus.version>
     <jazzer.version>0.30.0</jazzer.version>
+    <jimfs.version>1.3.2</jimfs.version>
     <commons-compress.version>1.28.0</commons-compress.version>
     <!-- DV calibration files (io/calibration). jAER ships gson 2.8.2 in lib/ and the plugin jar does not
          bundle libraries, so io/calibration uses only API that 2.8.2 already has (JsonReader, TypeAdapter). -->
@@ -125,6 +126,13 @@
       <version>${jazzer.version}</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- the fuzz targets' input file in memory: a file system call per input was most of their time -->
+      <groupId>com.google.jimfs</groupId>
+      <artifactId>jimfs</artifactId>
+      <version>${jimfs.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -177,7 +185,11 @@
               <test>AllFuzzTargetsFuzzTest</test>
               <argLine>-Xmx256m ${test.prefsArg}</argLine>
               <environmentVariables><JAZZER_FUZZ>1</JAZZER_FUZZ></environmentVariables>
-              <systemPropertyVariables><jazzer.max_duration>${fuzz.maxDuration}</jazzer.max_duration></systemPropertyVariables>
+              <systemPropertyVariables>
+                <jazzer.max_duration>${fuzz.maxDuration}</jazzer.max_duration>
+                <!-- the in-memory file system of the targets' input file is not what is fuzzed -->
+                <jazzer.instrumentation_excludes>com.google.common.**</jazzer.instrumentation_excludes>
+              </systemPropertyVariables>
               <reportsDirectory>${project.build.directory}/fuzz-reports</reportsDirectory>
             </configuration>
           </execution>

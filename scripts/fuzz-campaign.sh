@@ -4,6 +4,7 @@
 # to target/fuzz-corpus/, a summary line per target to target/fuzz-campaign.txt.
 #   [MAX_DURATION=8m] scripts/fuzz-campaign.sh [RUNS] [TARGET...]   TARGET = [subpackage.]Class#method under io.github.imusteadicam.io,
 #   e.g. Aedat2ReaderFuzzTest#read or calibration.DvCalibrationFilesFuzzTest#json
+# CPU (default 0) is the core the campaign runs on: two campaigns on two cores split the targets.
 # MAX_DURATION (Jazzer's duration syntax, default unlimited) stops a target early; it replaces the
 # targets' short @FuzzTest(maxDuration) of the build. TIMEOUT (seconds, default 60) is how long one input
 # may run before it counts as a hang: the first input also loads and instruments the reader's classes,
@@ -23,7 +24,7 @@ CP="$PWD/target/test-classes:$PWD/target/classes:$(cat target/fuzz-classpath.txt
 RES=src/test/resources/io/github/imusteadicam/io
 mkdir -p target/fuzz-findings target/fuzz-corpus
 PIN=()
-if command -v taskset >/dev/null; then PIN=(taskset -c 0); fi
+if command -v taskset >/dev/null; then PIN=(taskset -c "${CPU:-0}"); fi
 status=0
 for t in "${TARGETS[@]}"; do
   qcls=${t%%#*}; m=${t##*#}
@@ -35,7 +36,7 @@ for t in "${TARGETS[@]}"; do
   start=$(date +%s)
   set +e
   "${PIN[@]}" java -Xmx256m -XX:ActiveProcessorCount=1 -XX:+UseSerialGC -cp "$CP" com.code_intelligence.jazzer.Jazzer \
-    --target_class=io.github.imusteadicam.io.$qcls --target_method="$m" --trace=cov --max_duration="${MAX_DURATION:-1000d}" \
+    --target_class=io.github.imusteadicam.io.$qcls --target_method="$m" --trace=cov --instrumentation_excludes="com.google.common.**" --max_duration="${MAX_DURATION:-1000d}" \
     -runs="$RUNS" -timeout="${TIMEOUT:-60}" -rss_limit_mb=1024 -print_final_stats=1 \
     -artifact_prefix="target/fuzz-findings/$cls-$m-" "$corpus" "$RES/$sub${cls}Inputs/$m" >"$log" 2>&1
   rc=$?

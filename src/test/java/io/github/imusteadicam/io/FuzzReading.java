@@ -1,10 +1,13 @@
 package io.github.imusteadicam.io;
 
+import com.google.common.jimfs.Configuration;
+import com.google.common.jimfs.Jimfs;
 import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.imu.AxisMapping;
 import io.github.imusteadicam.core.imu.ImuBatch;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.file.FileSystem;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -17,17 +20,18 @@ final class FuzzReading {
     /** Chunks read from one input at most: a reader that keeps returning chunks past this is hanging. */
     static final int MAX_CHUNKS = 100_000;
 
+    /**
+     * In an in-memory file system (the readers open it through the same FileChannel API): opening,
+     * writing and reading a real file took 70 % of an input's time, even on /dev/shm.
+     */
     private static final Path SCRATCH;
     /** One chunk for every input, at the readers' chunk sizes: growing a fresh one dominated the run time. */
     private static final RecordingChunk CHUNK = new RecordingChunk(1 << 18, 1 << 15);
 
     static {
         try {
-            // in memory where the system has it: writing each input to disk was 90 % of the run time
-            Path shm = Path.of("/dev/shm");
-            SCRATCH = Files.isDirectory(shm) && Files.isWritable(shm) ? Files.createTempFile(shm, "steadicam-fuzz-", ".bin")
-                    : Files.createTempFile("steadicam-fuzz-", ".bin");
-            SCRATCH.toFile().deleteOnExit();
+            FileSystem memory = Jimfs.newFileSystem(Configuration.unix());
+            SCRATCH = Files.createDirectories(memory.getPath("/fuzz")).resolve("input.bin");
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }

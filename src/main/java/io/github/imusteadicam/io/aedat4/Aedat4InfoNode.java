@@ -25,7 +25,7 @@ final class Aedat4InfoNode {
         Document doc;
         try {
             // the XML comes from a file: no DTDs, no external entities
-            doc = SafeXml.documentBuilder().parse(new InputSource(new StringReader(xml.trim())));
+            doc = SafeXml.parse(new InputSource(new StringReader(xml.trim())));
         } catch (Exception e) {
             throw new Aedat4DataException("the stream description XML does not parse: " + e.getMessage(), e);
         }

@@ -11,6 +11,7 @@ import java.util.Optional;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.Node;
+import org.xml.sax.InputSource;
 
 /**
  * DV's older calibration XML (OpenCV FileStorage, root {@code opencv_storage}), read as dv-processing's
@@ -32,7 +33,7 @@ final class DvCalibrationXml {
         Fields f = new Fields(source);
         Document doc;
         try {
-            doc = SafeXml.documentBuilder().parse(new ByteArrayInputStream(content));
+            doc = SafeXml.parse(new InputSource(new ByteArrayInputStream(content)));
         } catch (Exception e) {
             throw new CalibrationFileException(source, null, "not valid XML: " + e.getMessage(), e);
         }
