@@ -36,7 +36,7 @@ for t in "${TARGETS[@]}"; do
   start=$(date +%s)
   set +e
   "${PIN[@]}" java -Xmx256m -XX:ActiveProcessorCount=1 -XX:+UseSerialGC -cp "$CP" com.code_intelligence.jazzer.Jazzer \
-    --target_class=io.github.imusteadicam.io.$qcls --target_method="$m" --trace=cov --instrumentation_excludes="com.google.common.**" --max_duration="${MAX_DURATION:-1000d}" \
+    --target_class=io.github.imusteadicam.io.$qcls --target_method="$m" --trace=cov --instrumentation_excludes="com.google.common.**" --max_duration="${MAX_DURATION:-1000h}" \
     -runs="$RUNS" -timeout="${TIMEOUT:-60}" -rss_limit_mb=1024 -print_final_stats=1 \
     -artifact_prefix="target/fuzz-findings/$cls-$m-" "$corpus" "$RES/$sub${cls}Inputs/$m" >"$log" 2>&1
   rc=$?

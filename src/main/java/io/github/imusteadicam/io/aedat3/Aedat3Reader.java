@@ -66,6 +66,8 @@ public final class Aedat3Reader implements RecordingReader {
     /** Staged records beyond this many chunks release everything (a stream stopped): bounds memory. */
     private static final int STAGE_LIMIT_CHUNKS = 4;
     private static final Pattern SOURCE = Pattern.compile("^#Source\\s+(\\d+)\\s*:\\s*(.*)$");
+    /** The largest coordinate a polarity event's 15-bit x or y field holds, plus one. */
+    static final int MAX_SENSOR_SIDE_PX = 1 << 15;
     private static final Pattern SIZE_LINE = Pattern.compile("^#Sensor-Size:\\s*(\\d+)x(\\d+)");
 
     private final ChannelInput in;
@@ -128,8 +130,8 @@ public final class Aedat3Reader implements RecordingReader {
             }
             Matcher s = SIZE_LINE.matcher(l);
             if (s.find()) {
-                w = Integer.parseInt(s.group(1));
-                h = Integer.parseInt(s.group(2));
+                w = sensorSize(file, s.group(1), l);
+                h = sensorSize(file, s.group(2), l);
             }
         }
         SensorPreset model = SensorPreset.aedatByName(sensor);
@@ -140,6 +142,15 @@ public final class Aedat3Reader implements RecordingReader {
         boolean imu = model == null || model.hasImu;
         info = new RecordingInfo(FORMAT, sensor, w, h, imu, AxisMapping.DV_AEDAT4, 0, 0, String.join("\n", lines));
         imuExpected = imu;
+    }
+
+    /** One side of '#Sensor-Size: WxH': AEDAT 3.1 addresses hold 15 bits per coordinate. */
+    private static int sensorSize(Path file, String digits, String line) throws RecordingFormatException {
+        if (digits.length() > 5 || Integer.parseInt(digits) > MAX_SENSOR_SIDE_PX) {
+            throw new RecordingFormatException(file, 0, "implausible sensor size in the header line '"
+                    + ChannelInput.abbreviate(line) + "' (at most " + MAX_SENSOR_SIDE_PX + " px a side)");
+        }
+        return Integer.parseInt(digits);
     }
 
     public static Aedat3Reader open(Path file) throws IOException {
