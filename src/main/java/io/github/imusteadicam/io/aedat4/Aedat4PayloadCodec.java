@@ -85,6 +85,11 @@ final class Aedat4PayloadCodec implements Closeable {
                 if (!tooSmall) {
                     throw new Aedat4DataException("corrupt ZSTD payload: " + e.getMessage(), e);
                 }
+                if (declared >= 0) {
+                    // a frame whose data outgrow the size its header declares (a declared 0 grew forever)
+                    throw new Aedat4DataException("corrupt ZSTD payload: more than the " + declared
+                            + " bytes its frame header declares");
+                }
                 zstdDecoder.reset();
                 capacity = (int) Math.min(maxBytes, 2L * capacity);
             }
