@@ -76,13 +76,14 @@ public final class RecordingCalibration {
     /**
      * Estimates the gyro bias across gravity ({@link GravityBias}) from the IMU of the first
      * {@link #GRAVITY_SECONDS} of {@code file}, starting from {@code config}'s bias (camera axes of {@code config}).
+     * Reads the IMU only ({@link ReaderOptions#imuOnly}): AEDAT-4's event packets are skipped unread.
      */
     public static GravityBias.Estimate gravityBias(Path file, StabilizerConfig config, ReaderOptions options)
             throws IOException {
         CameraGeometry cam = config.camera();
         CalibrationCollector c = new CalibrationCollector(cam.widthPx(), cam.heightPx(), config.axisMapping(), 1,
                 MAX_IMU_SAMPLES, Math.round(GRAVITY_SECONDS * 1e6));
-        try (RecordingReader r = RecordingFiles.open(file, options)) {
+        try (RecordingReader r = RecordingFiles.open(file, options.withImuOnly(true))) {
             RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
             while (!c.isFull() && r.read(chunk)) {
                 c.addImu(chunk.imu);

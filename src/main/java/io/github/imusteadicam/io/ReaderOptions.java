@@ -10,9 +10,11 @@ package io.github.imusteadicam.io;
  * @param salvage when true, a recording cut short (its last record or packet incomplete) ends at its last
  *     complete one, and {@link RecordingReader#notes()} says how many bytes were lost, instead of
  *     throwing {@link TruncatedRecordingException}
+ * @param imuOnly when true, the chunks carry the IMU samples only (no events, no pass-through records),
+ *     for a pass that needs nothing else; AEDAT-4 then skips the other packets without decompressing them
  */
-public record ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean salvage) {
-    public static final ReaderOptions DEFAULT = new ReaderOptions(1 << 16, false, false);
+public record ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean salvage, boolean imuOnly) {
+    public static final ReaderOptions DEFAULT = new ReaderOptions(1 << 16, false, false, false);
 
     public ReaderOptions {
         if (chunkRecords < 7) {
@@ -21,11 +23,16 @@ public record ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean
     }
 
     public ReaderOptions(int chunkRecords, boolean lenientTimestamps) {
-        this(chunkRecords, lenientTimestamps, false);
+        this(chunkRecords, lenientTimestamps, false, false);
+    }
+
+    /** These options with {@link #imuOnly} set as given. */
+    public ReaderOptions withImuOnly(boolean only) {
+        return new ReaderOptions(chunkRecords, lenientTimestamps, salvage, only);
     }
 
     /** The default chunking with these repairs. */
     public static ReaderOptions of(boolean lenientTimestamps, boolean salvage) {
-        return new ReaderOptions(DEFAULT.chunkRecords(), lenientTimestamps, salvage);
+        return new ReaderOptions(DEFAULT.chunkRecords(), lenientTimestamps, salvage, false);
     }
 }

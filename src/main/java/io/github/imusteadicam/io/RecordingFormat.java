@@ -20,7 +20,7 @@ public enum RecordingFormat {
     AEDAT2(Aedat2Reader.FORMAT, Aedat2Reader.MAGIC, ".aedat", "aedat2.0", "aedat2", "2", "2.0") {
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
-            return Aedat2Reader.open(file, options);
+            return imuOnly(Aedat2Reader.open(file, options), options);
         }
 
         @Override
@@ -31,7 +31,7 @@ public enum RecordingFormat {
     AEDAT3_1(Aedat3Reader.FORMAT, Aedat3Reader.MAGIC, ".aedat3", "aedat3.1", "aedat3", "3", "3.1") {
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
-            return Aedat3Reader.open(file, options);
+            return imuOnly(Aedat3Reader.open(file, options), options);
         }
 
         @Override
@@ -40,10 +40,13 @@ public enum RecordingFormat {
         }
     },
     AEDAT4(Aedat4Reader.FORMAT, "#!AER-DAT4.0", ".aedat4", "aedat4.0", "aedat4", "4", "4.0") {
-        /** The AEDAT-4 reader keeps its own chunking and takes only the salvage flag of {@code options}. */
+        /**
+         * The AEDAT-4 reader keeps its own chunking and takes the salvage flag of {@code options}; with
+         * {@code imuOnly} it skips the other streams' packets without decompressing them.
+         */
         @Override
         public RecordingReader open(Path file, ReaderOptions options) throws IOException {
-            return Aedat4Reader.open(file, new Aedat4Reader.Options().salvage(options.salvage()));
+            return Aedat4Reader.open(file, new Aedat4Reader.Options().salvage(options.salvage()).imuOnly(options.imuOnly()));
         }
 
         @Override
@@ -77,6 +80,10 @@ public enum RecordingFormat {
     /** The file extension written for this format, with its dot: ".aedat", ".aedat3", ".aedat4". */
     public String extension() {
         return extension;
+    }
+
+    private static RecordingReader imuOnly(RecordingReader reader, ReaderOptions options) {
+        return options.imuOnly() ? new ImuOnlyReader(reader) : reader;
     }
 
     /** A reader of {@code file}, which must be of this format. */

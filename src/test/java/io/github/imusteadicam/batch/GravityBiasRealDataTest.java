@@ -1,19 +1,24 @@
 package io.github.imusteadicam.batch;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.imusteadicam.TestData;
 import io.github.imusteadicam.core.StabilizerConfig;
+import io.github.imusteadicam.core.calibration.CalibrationCollector;
 import io.github.imusteadicam.core.calibration.CalibrationRecording;
 import io.github.imusteadicam.core.calibration.GravityBias;
 import io.github.imusteadicam.core.camera.CameraGeometry;
 import io.github.imusteadicam.io.ReaderOptions;
+import io.github.imusteadicam.io.RecordingChunk;
 import io.github.imusteadicam.io.RecordingFiles;
 import io.github.imusteadicam.io.RecordingReader;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 
 /**
  * The gyro bias across gravity on real recordings. The DAVIS346 recording of the aedat package is still
@@ -58,6 +63,42 @@ class GravityBiasRealDataTest {
         assertEquals(3.54, g.biasDegPerS()[0], 0.1, g.message());
         assertEquals(0, g.biasDegPerS()[1], 0.1, "y is along gravity: " + g.message());
         assertTrue(g.sigmaDegPerS() < 0.2, g.message());
+    }
+
+    /** The pre-pass reads the IMU only; the estimate must be the one a full read gives, to the bit. */
+    @ParameterizedTest
+    @ValueSource(strings = {TestData.AEDAT_PYPI, TestData.TRANSL_BOXES})
+    void readingOnlyTheImuGivesTheSameEstimateAsReadingEverything(String name) throws Exception {
+        Path file = TestData.file(name);
+        StabilizerConfig config = configFor(file);
+        CameraGeometry cam = config.camera();
+        CalibrationCollector c = new CalibrationCollector(cam.widthPx(), cam.heightPx(), config.axisMapping(), 1,
+                RecordingCalibration.MAX_IMU_SAMPLES, Math.round(RecordingCalibration.GRAVITY_SECONDS * 1e6));
+        long events = 0;
+        try (RecordingReader r = RecordingFiles.open(file, ReaderOptions.DEFAULT)) {
+            RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+            while (r.read(chunk)) {
+                events += chunk.events.size;
+                c.addImu(chunk.imu);
+            }
+        }
+        assertTrue(events > 0, "a full read delivers events");
+        long imuOnlyEvents = 0;
+        long imuOnlySamples = 0;
+        try (RecordingReader r = RecordingFiles.open(file, ReaderOptions.DEFAULT.withImuOnly(true))) {
+            RecordingChunk chunk = new RecordingChunk(1 << 16, 1024);
+            while (r.read(chunk)) {
+                imuOnlyEvents += chunk.events.size + chunk.passThrough.size();
+                imuOnlySamples += chunk.imu.size;
+            }
+        }
+        assertEquals(0, imuOnlyEvents, "an IMU-only read delivers no events or pass-through records");
+        assertEquals(c.imuCount(), imuOnlySamples, "the same IMU samples");
+        GravityBias.Estimate full = GravityBias.estimate(c.snapshot(), config.biasDegPerS());
+        GravityBias.Estimate g = RecordingCalibration.gravityBias(file, config, ReaderOptions.DEFAULT);
+        assertTrue(g.ok(), g.message());
+        assertArrayEquals(full.biasDegPerS(), g.biasDegPerS(), 0.0, g.message());
+        assertEquals(full.sigmaDegPerS(), g.sigmaDegPerS(), 0.0);
     }
 
     @Test

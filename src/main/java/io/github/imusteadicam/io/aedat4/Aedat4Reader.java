@@ -59,6 +59,7 @@ public final class Aedat4Reader implements RecordingReader {
     /** Reading options. */
     public static final class Options {
         boolean skipFrames;
+        boolean imuOnly;
         int targetEventsPerChunk = 65_536;
         int maxPacketsPerChunk = 64;
         boolean salvage;
@@ -72,6 +73,15 @@ public final class Aedat4Reader implements RecordingReader {
         /** Frame packets are skipped without being decompressed (saves time and memory). */
         public Options skipFrames(boolean skip) {
             this.skipFrames = skip;
+            return this;
+        }
+
+        /**
+         * Only the first IMU stream's packets are decompressed and delivered; every other packet is skipped
+         * by its header (its size is still checked against the file, so a cut file is still found).
+         */
+        public Options imuOnly(boolean only) {
+            this.imuOnly = only;
             return this;
         }
 
@@ -277,7 +287,7 @@ public final class Aedat4Reader implements RecordingReader {
         return packets > 0;
     }
 
-    /** Reads one packet; returns false if it was skipped (a frame with skipFrames) or held nothing. */
+    /** Reads one packet; returns false if it was skipped (a frame with skipFrames, any but IMU with imuOnly) or held nothing. */
     private boolean readPacket(RecordingChunk chunk) throws IOException {
         long at = position;
         // a file cut short (copy aborted, recorder crashed) still declares the table position it had
@@ -314,7 +324,7 @@ public final class Aedat4Reader implements RecordingReader {
         if (payloadAt + size > dataEnd) {
             throw new RecordingFormatException(file, at, "packet of " + size + " bytes runs into the file data table at " + dataEnd);
         }
-        if (options.skipFrames && Aedat4Stream.FRAME.equals(type)) {
+        if ((options.skipFrames && Aedat4Stream.FRAME.equals(type)) || (options.imuOnly && streamId != imuStreamId)) {
             position = payloadAt + size;
             return false;
         }

@@ -136,6 +136,24 @@ class Aedat4ReaderReferenceTest {
         assertEquals(236, s.triggers);
     }
 
+    @Test
+    void imuOnlyDeliversTheSameImuAndNothingElse() throws Exception {
+        Aedat4Summary all = Aedat4Summary.of(Aedat4SharedData.file(Aedat4SharedData.AEDAT_PYPI));
+        Aedat4Summary s = Aedat4Summary.of(Aedat4SharedData.file(Aedat4SharedData.AEDAT_PYPI),
+                new Aedat4Reader.Options().imuOnly(true));
+        assertEquals(0, s.events);
+        assertEquals(0, s.frames);
+        assertEquals(0, s.triggers);
+        assertEquals(0, s.otherPackets);
+        assertEquals(2363, s.imu);
+        assertEquals(all.imuT0, s.imuT0);
+        assertEquals(all.imuT1, s.imuT1);
+        assertArrayEquals(all.sum, s.sum, "IMU sums");
+        for (int i = 0; i < all.firstImu.size(); i++) {
+            assertArrayEquals(all.firstImu.get(i), s.firstImu.get(i), "IMU sample " + i);
+        }
+    }
+
     private static void assertInfo(Aedat4Summary s, String sensor, int w, int h) {
         assertEquals("AEDAT-4.0", s.info.format());
         assertEquals(sensor, s.info.sensor());
