@@ -11,9 +11,11 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.TimeUnit;
 
 /**
- * A {@link ChunkFlow} that reads (decodes) on one thread and writes (encodes, compresses) on another
- * while the caller warps, so the three overlap: the writer's compression is most of an AEDAT-4 run.
- * The chunks travel in bounded queues and are recycled, so memory stays a few chunks per stage.
+ * A {@link ChunkFlow} that reads (decodes) on one thread and writes (compresses) on another while the
+ * caller warps, so the three overlap: the writer's compression is most of an AEDAT-4 run. A writer with
+ * {@link RecordingWriter#stages} is encoded on the caller's thread, so that its thread only compresses
+ * and writes; another writes whole chunks there. The chunks and encoded chunks travel in bounded queues
+ * and are recycled, so memory stays a few chunks per stage.
  *
  * <p>Errors keep the single-thread order: a reader error reaches the caller after the chunks read before
  * it, once they are written (a writer error among them wins, as it would have come first); a writer error
@@ -41,12 +43,19 @@ final class ChunkPipeline implements ChunkFlow {
     private static final class Slot {
         final RecordingChunk chunk;
         final BlockingQueue<Slot> home;
+        /** A chunk encoded by the writer's {@link RecordingWriter.Stages}, in place of {@link #chunk}. */
+        final RecordingWriter.Encoded encoded;
         long positionBytes;
         Throwable failure;
 
         Slot(RecordingChunk chunk, BlockingQueue<Slot> home) {
+            this(chunk, home, null);
+        }
+
+        Slot(RecordingChunk chunk, BlockingQueue<Slot> home, RecordingWriter.Encoded encoded) {
             this.chunk = chunk;
             this.home = home;
+            this.encoded = encoded;
         }
     }
 
@@ -54,9 +63,12 @@ final class ChunkPipeline implements ChunkFlow {
 
     private final RecordingReader reader;
     private final RecordingWriter writer;
+    /** The writer's two halves, or null: then whole chunks go to the writer's thread. */
+    private final RecordingWriter.Stages stages;
     private final Path out;
     private final BlockingQueue<Slot> freeRead = new ArrayBlockingQueue<>(DEPTH);
     private final BlockingQueue<Slot> freeCopy = new ArrayBlockingQueue<>(DEPTH);
+    private final BlockingQueue<Slot> freeEncoded = new ArrayBlockingQueue<>(DEPTH);
     // room for every slot and the end mark: the producers never wait to put
     private final BlockingQueue<Slot> decoded = new ArrayBlockingQueue<>(DEPTH + 1);
     private final BlockingQueue<Slot> toWrite = new ArrayBlockingQueue<>(2 * DEPTH + 1);
@@ -71,14 +83,21 @@ final class ChunkPipeline implements ChunkFlow {
     /** Written by their own thread, read after it is joined. */
     private long readNs;
     private long writeNs;
+    /** The caller's time in the writer's encoding half. */
+    private long encodeNs;
 
     ChunkPipeline(RecordingReader reader, RecordingWriter writer, Path out) {
         this.reader = reader;
         this.writer = writer;
+        this.stages = writer.stages();
         this.out = out;
         for (int i = 0; i < DEPTH; i++) {
             freeRead.add(new Slot(new RecordingChunk(CHUNK_EVENTS, CHUNK_IMU), freeRead));
-            freeCopy.add(new Slot(new RecordingChunk(CHUNK_EVENTS, CHUNK_IMU), freeCopy));
+            if (stages != null) {
+                freeEncoded.add(new Slot(null, freeEncoded, stages.newEncoded()));
+            } else {
+                freeCopy.add(new Slot(new RecordingChunk(CHUNK_EVENTS, CHUNK_IMU), freeCopy));
+            }
         }
         String name = out.getFileName() == null ? "" : out.getFileName().toString();
         readThread = new Thread(this::readLoop, THREAD_PREFIX + "read " + name);
@@ -125,7 +144,11 @@ final class ChunkPipeline implements ChunkFlow {
                     return;
                 }
                 long t0 = System.nanoTime();
-                writer.write(s.chunk);
+                if (s.encoded != null) {
+                    stages.emit(s.encoded);
+                } else {
+                    writer.write(s.chunk);
+                }
                 writeNs += System.nanoTime() - t0;
                 offer(s.home, s);
             }
@@ -221,7 +244,12 @@ final class ChunkPipeline implements ChunkFlow {
     public void write(RecordingChunk chunk) throws IOException {
         throwWriteFailure();
         Slot s;
-        if (current != null && chunk == current.chunk && !currentWritten) {
+        if (stages != null) {
+            s = take(freeEncoded); // encoded here; the chunk read goes back to the reader at the next read
+            long t0 = System.nanoTime();
+            stages.encode(chunk, s.encoded);
+            encodeNs += System.nanoTime() - t0;
+        } else if (current != null && chunk == current.chunk && !currentWritten) {
             s = current; // the chunk read: handed on as it is; the writer gives it back to the reader
             currentWritten = true;
         } else {
@@ -257,7 +285,7 @@ final class ChunkPipeline implements ChunkFlow {
 
     @Override
     public long writeNs() {
-        return writeNs;
+        return writeNs + encodeNs;
     }
 
     @Override

@@ -11,4 +11,28 @@ public interface RecordingWriter extends Closeable {
     void write(RecordingChunk chunk) throws IOException;
 
     long skippedPassThrough();
+
+    /**
+     * {@link #write} in two halves, for a writer whose encoding and compressing may run on two threads;
+     * null when the format does not split. Each chunk encoded and then emitted, in order, writes the same
+     * bytes as {@link #write}, which is the two halves in turn.
+     */
+    default Stages stages() {
+        return null;
+    }
+
+    /** The halves of {@link #write}: {@link #encode} on the caller's thread, {@link #emit} on one other, chunk by chunk in order. */
+    interface Stages {
+        /** A holder for one chunk's encoded form, reusable after it was emitted. */
+        Encoded newEncoded();
+
+        /** Encodes {@code chunk} into {@code into}; an error in the chunk is kept and thrown by {@link #emit}, after what precedes it. */
+        void encode(RecordingChunk chunk, Encoded into);
+
+        /** Compresses and writes what {@link #encode} put into {@code encoded}. */
+        void emit(Encoded encoded) throws IOException;
+    }
+
+    /** One chunk as {@link Stages#encode} left it; only its writer reads it. */
+    interface Encoded {}
 }

@@ -232,6 +232,49 @@ class ChunkPipelineTest {
         assertTrue(r.read < 1000, "the reader stopped soon after: " + r.read);
     }
 
+    /** Writes the scripted chunks through {@code flow} into an AEDAT-4 file, chunk 20 going back in time. */
+    private static IOException writeWithAnEventBackInTime(Path out, boolean pipelined) throws IOException {
+        RecordingInfo info = new RecordingInfo("AEDAT-2.0", "DAVIS240C", 240, 180, true,
+                io.github.imusteadicam.core.imu.AxisMapping.DAVIS_RAW, 0, 0, "");
+        RecordingWriter w = RecordingFiles.create(out, info, null);
+        ScriptedReader r = new ScriptedReader(50, null);
+        assertTrue(w.stages() != null, "the AEDAT-4 writer encodes on the caller's thread when pipelined");
+        IOException e;
+        try (ChunkFlow flow = pipelined ? new ChunkPipeline(r, w, out) : ChunkFlow.direct(r, w, out)) {
+            e = assertThrows(IOException.class, () -> {
+                for (RecordingChunk c = flow.read(); c != null; c = flow.read()) {
+                    if (c.events.timestampUs[0] == 20) {
+                        c.events.timestampUs[0] = 5;
+                    }
+                    flow.write(c);
+                }
+                flow.finish();
+            });
+        }
+        w.close();
+        return e;
+    }
+
+    @Test
+    void anAedat4EncodingErrorArrivesAsOnOneThreadAfterTheChunksBeforeIt() throws IOException {
+        Files.createDirectories(tmp.resolve("a"));
+        Files.createDirectories(tmp.resolve("b"));
+        IOException single = writeWithAnEventBackInTime(tmp.resolve("a/o.aedat4"), false);
+        IOException piped = writeWithAnEventBackInTime(tmp.resolve("b/o.aedat4"), true);
+        assertTrue(single.getMessage().contains("event 0 of the chunk has t=5 us, before t=19 us"), single.getMessage());
+        assertEquals(single.getMessage().replace(tmp.resolve("a").toString(), tmp.resolve("b").toString()), piped.getMessage());
+        assertEquals(-1L, Files.mismatch(tmp.resolve("a/o.aedat4"), tmp.resolve("b/o.aedat4")),
+                "the same chunks written before the error");
+        try (RecordingReader r = RecordingFiles.open(tmp.resolve("b/o.aedat4"))) {
+            RecordingChunk c = new RecordingChunk(64, 4);
+            long events = 0;
+            while (r.read(c)) {
+                events += c.events.size;
+            }
+            assertEquals(20, events, "the 20 chunks before the bad one");
+        }
+    }
+
     @Test
     void aWriterErrorBeforeAReaderErrorWins() {
         ChunkPipeline p = new ChunkPipeline(new ScriptedReader(5, new IOException("read failure")), new ScriptedWriter(2),

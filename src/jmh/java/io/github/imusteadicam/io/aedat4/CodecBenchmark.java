@@ -171,6 +171,7 @@ public class CodecBenchmark {
         List<byte[]> list = new ArrayList<>();
         long previous = Long.MIN_VALUE;
         for (int from = 0; from + 16_384 <= events.size; from += 16_384) {
+            sink.reset();
             encoder.events(events, from, from + 16_384, width - 1, height - 1, previous, sink);
             previous = events.timestampUs[from + 16_383];
             list.add(Arrays.copyOf(sink.buf, sink.size));

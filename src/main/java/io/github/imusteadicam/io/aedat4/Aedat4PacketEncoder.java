@@ -13,7 +13,8 @@ import java.util.Arrays;
 /**
  * Builds the flatbuffers of an AEDAT 4.0 file: size-prefixed packets (EVTS, IMUS, TRIG), the
  * size-prefixed FileDataTable (FTAB) and the IOHeader (IOHE). Field slots follow dv-processing's .fbs
- * schemas; see {@link Aedat4FlatReader} for the reading side.
+ * schemas; see {@link Aedat4FlatReader} for the reading side. Each packet is appended at the sink's end
+ * (offsets below are from the packet's start), so that one chunk's packets can sit in one buffer.
  */
 final class Aedat4PacketEncoder {
     /** Bytes before the first event struct in {@link #events}. */
@@ -35,8 +36,8 @@ final class Aedat4PacketEncoder {
      */
     int events(EventBatch b, int from, int to, int xMaxPx, int yMaxPx, long previousUs, Aedat4ByteSink raw) {
         int n = to - from;
-        raw.reset();
-        raw.ensureCapacity(EVENT_DATA_START + EVENT_BYTES * n);
+        int o = raw.size;
+        raw.ensureCapacity(o + EVENT_DATA_START + EVENT_BYTES * n);
         long[] t = b.timestampUs;
         int[] x = b.xPx;
         int[] y = b.yPx;
@@ -53,7 +54,8 @@ final class Aedat4PacketEncoder {
             steps |= t[i] - t[i - 1];
         }
         this.valid = valid && steps >= 0;
-        int p = EVENT_DATA_START;
+        int start = o + EVENT_DATA_START;
+        int p = start;
         for (int i = from; i < to; i++) {
             int xi = x[i];
             int yi = y[i];
@@ -65,17 +67,17 @@ final class Aedat4PacketEncoder {
             ByteViews.LONG_LE.set(a, p + 8, (xi & 0xFFFFL) | (yi & 0xFFFFL) << 16 | (pol[i] != 0 ? 1L << 32 : 0L));
             p += on * EVENT_BYTES;
         }
-        int written = (p - EVENT_DATA_START) / EVENT_BYTES;
-        firstUs = written == 0 ? 0 : (long) ByteViews.LONG_LE.get(a, EVENT_DATA_START);
+        int written = (p - start) / EVENT_BYTES;
+        firstUs = written == 0 ? 0 : (long) ByteViews.LONG_LE.get(a, start);
         lastUs = written == 0 ? 0 : (long) ByteViews.LONG_LE.get(a, p - EVENT_BYTES);
         ByteBuffer bb = ByteBuffer.wrap(a).order(ByteOrder.LITTLE_ENDIAN);
-        bb.putInt(0, p - 4);
-        bb.putInt(4, 16);
-        bb.put(8, (byte) 'E').put(9, (byte) 'V').put(10, (byte) 'T').put(11, (byte) 'S');
-        bb.putShort(12, (short) 6).putShort(14, (short) 8).putShort(16, (short) 4).putShort(18, (short) 0);
-        bb.putInt(20, 8);
-        bb.putInt(24, 4);
-        bb.putInt(28, written);
+        bb.putInt(o, p - o - 4);
+        bb.putInt(o + 4, 16);
+        bb.put(o + 8, (byte) 'E').put(o + 9, (byte) 'V').put(o + 10, (byte) 'T').put(o + 11, (byte) 'S');
+        bb.putShort(o + 12, (short) 6).putShort(o + 14, (short) 8).putShort(o + 16, (short) 4).putShort(o + 18, (short) 0);
+        bb.putInt(o + 20, 8);
+        bb.putInt(o + 24, 4);
+        bb.putInt(o + 28, written);
         raw.size = p;
         return written;
     }
@@ -214,10 +216,9 @@ final class Aedat4PacketEncoder {
         fbb.finishSizePrefixed(root, identifier);
         ByteBuffer d = fbb.dataBuffer();
         int n = d.remaining();
-        raw.reset();
-        raw.ensureCapacity(n);
-        d.get(d.position(), raw.buf, 0, n);
-        raw.size = n;
+        raw.ensureCapacity(raw.size + n);
+        d.get(d.position(), raw.buf, raw.size, n);
+        raw.size += n;
     }
 
     private int[] offsets(int n) {

@@ -79,6 +79,8 @@ public final class Aedat4Writer implements RecordingWriter {
     private final Aedat4PacketEncoder encoder = new Aedat4PacketEncoder();
     /** From the source's gyro axes to DV's: a file from another source must read back in the same camera frame. */
     private final ImuAxisConversion axes;
+    /** The chunk {@link #write} encodes and emits itself. */
+    private final Aedat4Packets own = new Aedat4Packets();
     private final Aedat4ByteSink raw = new Aedat4ByteSink(256 * 1024);
     private final Aedat4ByteSink packed = new Aedat4ByteSink(256 * 1024);
     private final ByteBuffer out = ByteBuffer.allocate(OUT_BUFFER_BYTES).order(ByteOrder.LITTLE_ENDIAN);
@@ -90,6 +92,7 @@ public final class Aedat4Writer implements RecordingWriter {
     private final long dataTablePositionAt;
     private long filePos;
     private long lastEventUs = Long.MIN_VALUE;
+    /** The latest packet end so far (a pass-through packet without a time of its own gets it). */
     private long lastTimestampUs;
     private long[] triggerUs = new long[64];
     private byte[] triggerType = new byte[64];
@@ -220,11 +223,44 @@ public final class Aedat4Writer implements RecordingWriter {
 
     @Override
     public void write(RecordingChunk chunk) throws IOException {
+        own.clear();
+        encode(chunk, own);
+        emit(own);
+    }
+
+    @Override
+    public Stages stages() {
+        return new Stages() {
+            @Override
+            public Encoded newEncoded() {
+                return new Aedat4Packets();
+            }
+
+            @Override
+            public void encode(RecordingChunk chunk, Encoded into) {
+                Aedat4Packets p = (Aedat4Packets) into;
+                p.clear();
+                Aedat4Writer.this.encode(chunk, p);
+            }
+
+            @Override
+            public void emit(Encoded encoded) throws IOException {
+                Aedat4Writer.this.emit((Aedat4Packets) encoded);
+            }
+        };
+    }
+
+    /** The encoding half of {@link #write}: events, IMU, pass-through packets, then the chunk's triggers. */
+    private void encode(RecordingChunk chunk, Aedat4Packets into) {
         if (closed) {
-            throw new IOException("writer for " + file + " is closed");
+            into.failure = new IOException("writer for " + file + " is closed");
+            return;
         }
-        writeEvents(chunk.events);
-        writeImu(chunk.imu);
+        if (!encodeEvents(chunk.events, into)) {
+            return;
+        }
+        encodeImu(chunk.imu, into);
+        triggers = 0;
         for (RecordingChunk.PassThrough p : chunk.passThrough) {
             if (!Aedat4Reader.FORMAT.equals(p.format())) {
                 skipped++;
@@ -232,13 +268,34 @@ public final class Aedat4Writer implements RecordingWriter {
                 addTrigger(p.timestampUs(), p.payload()[0]);
             } else if (("frame".equals(p.kind()) || "packet".equals(p.kind())) && declares(p)) {
                 long t = p.timestampUs() >= 0 ? p.timestampUs() : lastTimestampUs;
-                codec.compress(p.payload(), 0, p.payload().length, packed);
-                appendPacket(p.streamId(), 1, t, t);
+                add(into, p.streamId(), p.payload(), 0, 1, t, t);
             } else {
                 skipped++;
             }
         }
-        flushTriggers();
+        if (triggers > 0) {
+            int from = into.data.size;
+            encoder.triggers(triggerUs, triggerType, triggers, into.data);
+            add(into, triggerStreamId, null, from, triggers, triggerUs[0], triggerUs[triggers - 1]);
+            triggers = 0;
+        }
+    }
+
+    private void add(Aedat4Packets into, int streamId, byte[] payload, int from, long elements, long tStartUs, long tEndUs) {
+        into.add(streamId, payload, from, elements, tStartUs, tEndUs);
+        lastTimestampUs = Math.max(lastTimestampUs, tEndUs);
+    }
+
+    /** The compressing half of {@link #write}: each packet compressed and appended, then the encoding's error if any. */
+    private void emit(Aedat4Packets p) throws IOException {
+        for (int i = 0; i < p.count; i++) {
+            byte[] src = p.payload[i] != null ? p.payload[i] : p.data.buf;
+            codec.compress(src, p.offset[i], p.length[i], packed);
+            appendPacket(p.streamId[i], p.elements[i], p.tStartUs[i], p.tEndUs[i]);
+        }
+        if (p.failure != null) {
+            throw p.failure;
+        }
     }
 
     /** A pass-through packet goes back only into a stream of the same type that this file declares. */
@@ -252,21 +309,27 @@ public final class Aedat4Writer implements RecordingWriter {
                 && b[10] == type.charAt(2) && b[11] == type.charAt(3);
     }
 
-    private void writeEvents(EventBatch e) throws IOException {
+    /** Encodes the events in packets; false (and the error kept in {@code into}) at the first packet refused. */
+    private boolean encodeEvents(EventBatch e, Aedat4Packets into) {
         int n = e.size;
         for (int from = 0; from < n; from += options.eventsPerPacket) {
             int to = Math.min(n, from + options.eventsPerPacket);
-            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, lastEventUs, raw);
+            int at = into.data.size;
+            int written = encoder.events(e, from, to, xMaxPx, yMaxPx, lastEventUs, into.data);
             if (!encoder.valid) {
-                throw invalidEvent(e, from, to);
+                into.data.size = at;
+                into.failure = invalidEvent(e, from, to);
+                return false;
             }
             lastEventUs = e.timestampUs[to - 1];
             skippedEvents += (to - from) - written;
             if (written > 0) {
-                codec.compress(raw.buf, 0, raw.size, packed);
-                appendPacket(eventStreamId, written, encoder.firstUs, encoder.lastUs);
+                add(into, eventStreamId, null, at, written, encoder.firstUs, encoder.lastUs);
+            } else {
+                into.data.size = at;
             }
         }
+        return true;
     }
 
     /** The error for the first event of [from, to) that the encoder refused (out of order, or too wide). */
@@ -289,12 +352,12 @@ public final class Aedat4Writer implements RecordingWriter {
         throw new IllegalStateException("the encoder refused events [" + from + ", " + to + ") that pass every check");
     }
 
-    private void writeImu(ImuBatch imu) throws IOException {
+    private void encodeImu(ImuBatch imu, Aedat4Packets into) {
         for (int from = 0; from < imu.size; from += IMU_PER_PACKET) {
             int to = Math.min(imu.size, from + IMU_PER_PACKET);
-            encoder.imu(imu, from, to, axes, raw);
-            codec.compress(raw.buf, 0, raw.size, packed);
-            appendPacket(imuStreamId, to - from, imu.timestampUs[from], imu.timestampUs[to - 1]);
+            int at = into.data.size;
+            encoder.imu(imu, from, to, axes, into.data);
+            add(into, imuStreamId, null, at, to - from, imu.timestampUs[from], imu.timestampUs[to - 1]);
         }
     }
 
@@ -308,16 +371,6 @@ public final class Aedat4Writer implements RecordingWriter {
         triggers++;
     }
 
-    private void flushTriggers() throws IOException {
-        if (triggers == 0) {
-            return;
-        }
-        encoder.triggers(triggerUs, triggerType, triggers, raw);
-        codec.compress(raw.buf, 0, raw.size, packed);
-        appendPacket(triggerStreamId, triggers, triggerUs[0], triggerUs[triggers - 1]);
-        triggers = 0;
-    }
-
     /** Appends the packet in {@link #packed} with its 8-byte header and records it for the file table. */
     private void appendPacket(int streamId, long elements, long tStartUs, long tEndUs) throws IOException {
         if (out.remaining() < 8) {
@@ -328,7 +381,6 @@ public final class Aedat4Writer implements RecordingWriter {
         filePos += 8;
         table.add(filePos, streamId, packed.size, elements, tStartUs, tEndUs);
         writeBuffered(packed.buf, packed.size);
-        lastTimestampUs = Math.max(lastTimestampUs, tEndUs);
     }
 
     private void writeBuffered(byte[] b, int n) throws IOException {
@@ -378,8 +430,8 @@ public final class Aedat4Writer implements RecordingWriter {
         }
         closed = true;
         try {
-            flushTriggers();
             long tablePos = filePos;
+            raw.reset();
             encoder.fileTable(table, raw);
             codec.compress(raw.buf, 0, raw.size, packed);
             writeBuffered(packed.buf, packed.size);
