@@ -346,7 +346,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             if (in == null || !prepare()) {
                 return in;
             }
-            EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
+            EventPacket<? extends BasicEvent> result = engine.stabilize(in);
             afterPacket();
             return result;
         } catch (RuntimeException | LinkageError e) {
@@ -374,12 +374,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** Unexpected exceptions caught so far (for the status and tests). */
     long faultCount() {
         return faults.get();
-    }
-
-    @SuppressWarnings("unchecked")
-    private EventPacket<? extends BasicEvent> ownOutputPacket(EventPacket<? extends BasicEvent> in) {
-        checkOutputPacketEventType(in);
-        return (EventPacket<? extends BasicEvent>) out;
     }
 
     @Override

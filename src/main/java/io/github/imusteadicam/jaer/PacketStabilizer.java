@@ -1,7 +1,6 @@
 package io.github.imusteadicam.jaer;
 
 import eu.seebetter.ini.chips.davis.imu.IMUSample;
-import io.github.imusteadicam.core.EventBatch;
 import io.github.imusteadicam.core.HoldBack;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.warp.ConstantWarp;
@@ -9,21 +8,19 @@ import io.github.imusteadicam.core.warp.OutputMode;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.Locale;
-import java.util.function.Function;
 import net.sf.jaer.chip.EventExtractor2D;
 import net.sf.jaer.event.ApsDvsEvent;
 import net.sf.jaer.event.ApsDvsEventPacket;
 import net.sf.jaer.event.BasicEvent;
 import net.sf.jaer.event.EventPacket;
 import net.sf.jaer.event.ImuPacket;
-import net.sf.jaer.event.OutputEventIterator;
 
 /**
  * Drives a core {@link Stabilizer} with jAER packets: IMU samples from ImuPackets (typed path) or from
- * the IMU events of a mixed ApsDvsEventPacket (legacy path); DVS events copied into an
- * {@link EventBatch} (y flipped to the core's y-down pixels, timestamps unwrapped), warped, and
- * written back with recomputed addresses. Applies the off-array policy and the late-event policy on
- * the jAER events, and resets the stabilizer on a large backward timestamp jump.
+ * the IMU events of a mixed ApsDvsEventPacket (legacy path); DVS events warped where they lie in the
+ * packet (y flipped to the core's y-down pixels, timestamps unwrapped), with recomputed addresses.
+ * Applies the off-array policy and the late-event policy on the jAER events, and resets the
+ * stabilizer on a large backward timestamp jump.
  *
  * <p>One thread only (jAER's filtering thread). Nothing here allocates per event.
  */
@@ -45,10 +42,15 @@ final class PacketStabilizer {
     final ImuPresenceMonitor presence = new ImuPresenceMonitor();
     private final HeldEvents held = new HeldEvents();
 
-    private final EventBatch batch = new EventBatch(1 << 16);
-    private int[] source = new int[1 << 16];
-    /** Raw event times of the events in {@link #batch} before they are unwrapped. */
+    /** Unwrapped times of the packet's DVS events (not filtered out), in packet order ({@link #unwrapTimes}). */
+    private long[] timesUs = new long[1 << 16];
+    /** The same events' raw times, before they are unwrapped. */
     private int[] rawUs = new int[1 << 16];
+    /** Event objects moved to the front of the packet for the held events released ({@link #buffered}). */
+    private BasicEvent[] frontObjects = new BasicEvent[1024];
+    /** The released held events: their index in the held store, and their warped pixel (or OFF_ARRAY). */
+    private int[] releasedHeld = new int[1024];
+    private int[] releasedHeldPx = new int[1024];
 
     private int sizeYm1;
     private EventExtractor2D extractor;
@@ -183,12 +185,8 @@ final class PacketStabilizer {
 
     // ---- events -----------------------------------------------------------------------------------
 
-    /**
-     * Stabilizes one packet. Returns {@code in} (changed in place) or, when events are buffered, the
-     * packet {@code outputFor} gives (the filter's own output packet).
-     */
-    EventPacket<? extends BasicEvent> stabilize(EventPacket<? extends BasicEvent> in,
-            Function<EventPacket<? extends BasicEvent>, EventPacket<? extends BasicEvent>> outputFor) {
+    /** Stabilizes one packet, in place: returns {@code in}, its events warped, held back or released. */
+    EventPacket<? extends BasicEvent> stabilize(EventPacket<? extends BasicEvent> in) {
         noImuDecidedNow = false;
         boolean legacy = in instanceof ApsDvsEventPacket;
         if (legacy) {
@@ -201,7 +199,7 @@ final class PacketStabilizer {
             boolean buffer = latePolicy == LateEventPolicy.BUFFER
                     || (latePolicy == LateEventPolicy.AUTO && imuArrivesLate);
             if (buffer || held.size() > 0) {
-                return buffered(in, legacy, outputFor, !buffer);
+                return buffered(in, legacy, !buffer);
             }
             return inPlace(in, legacy);
         } finally {
@@ -219,50 +217,40 @@ final class PacketStabilizer {
         }
     }
 
-    /** Copies the packet's DVS events (not filtered out) into the batch after {@code base}; returns how many. */
-    private int copyIn(EventPacket<? extends BasicEvent> in, boolean legacy, int base) {
+    /**
+     * Unwraps the times of the packet's DVS events (not filtered out) into {@link #timesUs}, in packet
+     * order, resetting on a jump as the walk would; returns how many there are.
+     */
+    private int unwrapTimes(EventPacket<? extends BasicEvent> in, boolean legacy) {
         final int size = in.getSize();
-        batch.ensureCapacity(base + size);
-        if (source.length < base + size) {
-            source = Arrays.copyOf(source, Math.max(base + size, source.length * 2));
+        if (rawUs.length < size) {
+            rawUs = new int[Math.max(size, rawUs.length * 2)];
+            timesUs = new long[rawUs.length];
         }
         final BasicEvent[] el = in.getElementData();
-        final long[] ts = batch.timestampUs;
-        final int[] xs = batch.xPx;
-        final int[] ys = batch.yPx;
-        final int[] src = source;
-        final int ym1 = sizeYm1;
-        if (rawUs.length < base + size) {
-            rawUs = Arrays.copyOf(rawUs, Math.max(base + size, rawUs.length * 2));
-        }
         final int[] raw = rawUs;
-        int n = base;
+        final long[] ts = timesUs;
+        int n = 0;
         for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
-            BasicEvent e = el[i];
-            raw[n] = e.timestamp;
-            xs[n] = e.x;
-            ys[n] = ym1 - e.y;
-            src[n] = i;
-            n++;
+            raw[n++] = el[i].timestamp;
         }
         // then the times in one run (one call per jump): unwrapped one by one, the clock's state made
         // a store-to-load chain through memory
-        for (int k = base; k < n; ) {
+        for (int k = 0; k < n; ) {
             k = eventClock.unwrapRun(raw, ts, k, n);
             if (eventClock.jumped()) {
                 ts[k - 1] = eventJump();
             }
         }
-        batch.size = n;
-        if (n > base) {
+        if (n > 0) {
             newestEventUs = Math.max(newestEventUs, ts[n - 1]);
         }
-        return n - base;
+        return n;
     }
 
-    /** Tells the no-IMU detector about the batch's last n events; true when events must pass unchanged. */
+    /** Tells the no-IMU detector about the packet's n events (in {@link #timesUs}); true when events must pass unchanged. */
     private boolean passThrough(int n) {
-        if (n > 0 && presence.events(n, batch.timestampUs[batch.size - n], batch.timestampUs[batch.size - 1])) {
+        if (n > 0 && presence.events(n, timesUs[0], timesUs[n - 1])) {
             noImuDecidedNow = true;
         }
         return presence.noImu();
@@ -393,7 +381,7 @@ final class PacketStabilizer {
 
     /** Before any IMU: events pass unchanged, but their times still feed the clock and the no-IMU detector. */
     private EventPacket<? extends BasicEvent> passUnchanged(EventPacket<? extends BasicEvent> in, boolean legacy) {
-        int n = copyIn(in, legacy, 0);
+        int n = unwrapTimes(in, legacy);
         eventsIn += n;
         passThrough(n);
         passedThrough += n;
@@ -421,25 +409,19 @@ final class PacketStabilizer {
     }
 
     /**
-     * BUFFER policy (or a flush after switching back to EXTRAPOLATE): held events plus this packet's
-     * are released when the IMU covers them (or they are older than the bound), warped straight into
-     * the output packet piece by piece (as {@link #inPlace} does), and the others are held for the next
-     * packet. Each released event is copied once, from where it lies into its output event.
+     * BUFFER policy (or a flush after switching back to EXTRAPOLATE), in place: held events plus this
+     * packet's are released when the IMU covers them (or they are older than the bound), the others
+     * wait. The packet's released events are warped where they lie; those that wait are copied into
+     * {@link HeldEvents} and their objects, with the events dropped, compacted out; the held events
+     * released go in front, copied into the freed objects (the packet grows only if they are more).
      */
-    private EventPacket<? extends BasicEvent> buffered(EventPacket<? extends BasicEvent> in, boolean legacy,
-            Function<EventPacket<? extends BasicEvent>, EventPacket<? extends BasicEvent>> outputFor, boolean flushAll) {
+    private EventPacket<? extends BasicEvent> buffered(EventPacket<? extends BasicEvent> in, boolean legacy, boolean flushAll) {
         final int h = held.size();
         final boolean unwarpHeld = held.releaseUnwarpedPending();
-        // candidate times: held events first, then the packet's DVS events (their indices in source)
-        final int hc = unwarpHeld ? 0 : h;
-        batch.ensureCapacity(hc);
-        for (int j = 0; j < hc; j++) {
-            batch.timestampUs[j] = held.timestampUs(j);
-        }
-        int n = copyIn(in, legacy, hc);
+        final int hc = unwarpHeld ? 0 : h; // held events that are candidates (after a reset all go out unchanged)
+        final int n = unwrapTimes(in, legacy);
         eventsIn += n;
-        boolean noImu = passThrough(n);
-        final int m = batch.size;
+        final boolean noImu = passThrough(n);
         if (noImu && h == 0) {
             passedThrough += n;
             eventsOut += n;
@@ -447,110 +429,188 @@ final class PacketStabilizer {
         }
 
         // decide: release when covered by IMU, older than the bound, or beyond the memory bound
-        final long[] ts = batch.timestampUs;
+        final long[] ts = timesUs;
         long newestUs = Long.MIN_VALUE;
-        for (int k = 0; k < m; k++) {
-            newestUs = Math.max(newestUs, ts[k]);
+        for (int k = 0; k < hc; k++) {
+            newestUs = Math.max(newestUs, held.timestampUs(k));
         }
-        long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
-        long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
-        int forced = m - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on
-        boolean warp = !noImu && stabilizer.hasImu();
-
-        EventPacket<? extends BasicEvent> out = outputFor.apply(in);
-        OutputEventIterator oi = out.outputIterator();
+        for (int j = 0; j < n; j++) {
+            newestUs = Math.max(newestUs, ts[j]);
+        }
+        final long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
+        final long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
+        final int forced = hc + n - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on (held first, then the packet's)
+        final boolean warp = !noImu && stabilizer.hasImu();
+        final boolean drop = offArrayPolicy == OutputMode.DROP;
+        final int ym1 = sizeYm1;
         held.beginRehold(in);
+
+        // the held events first, in their order: they wait again, or are released (warped, not yet written)
+        int front = 0;
+        int released = 0;
         if (unwarpHeld) {
-            for (int j = 0; j < h; j++) {
-                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), held.event(j));
+            ensureReleased(h);
+            for (int k = 0; k < h; k++) {
+                releasedHeld[k] = k;
+            }
+            front = h;
+            eventsOut += h;
+        }
+        ConstantWarp piece = null;
+        long s0 = 0;
+        long s1 = 0;
+        int pieceN = 0;
+        int pieceOff = 0;
+        ensureReleased(hc);
+        for (int k = 0; k < hc; k++) {
+            BasicEvent e = held.event(k);
+            long t = held.timestampUs(k);
+            if (k >= forced && HoldBack.waits(t, untilUs)) {
+                held.rehold(e, t);
+                continue;
+            }
+            released++;
+            int p = 0;
+            if (warp) {
+                if (piece == null || t < s0 || t >= s1) {
+                    if (piece != null) {
+                        stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                    }
+                    piece = stabilizer.selectPiece(t);
+                    s0 = piece.startUs();
+                    s1 = piece.endUs();
+                    pieceN = 0;
+                    pieceOff = 0;
+                }
+                pieceN++;
+                p = piece.map(e.x, ym1 - e.y);
+                if (p == ConstantWarp.OFF_ARRAY) {
+                    pieceOff++;
+                    if (drop) {
+                        offArrayDropped++;
+                        continue;
+                    }
+                    offArrayFlagged++;
+                } else {
+                    eventsOut++;
+                }
+            } else {
                 eventsOut++;
             }
+            releasedHeld[front] = k;
+            releasedHeldPx[front] = p;
+            front++;
         }
-        piece = null;
-        int released = 0;
-        int k = 0;
-        for (; k < hc; k++) {
-            BasicEvent e = held.event(k);
-            if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
-                release(oi, e, ts[k], warp);
-                released++;
-            } else {
-                held.rehold(e, ts[k]);
-            }
-        }
+
+        // then the packet's events where they lie: kept ones compacted forward (reference moves only)
         final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
-        final int[] src = source;
+        final EventExtractor2D ex = extractor;
+        int kept = 0;
+        int j = 0;
         for (int i = 0; i < size; i++) {
             BasicEvent e = el[i];
             if (e.isFilteredOut()) {
-                continue;
+                continue; // filtered out before: not passed on (the objects stay in the packet, behind)
             }
-            if (k < m && src[k] == i) {
-                if (k < forced || !HoldBack.waits(ts[k], untilUs)) {
-                    release(oi, e, ts[k], warp);
-                    released++;
-                } else {
-                    held.rehold(e, ts[k]);
+            if (!legacy || ((ApsDvsEvent) e).isDVSEvent()) {
+                long t = ts[j];
+                if (hc + j++ >= forced && HoldBack.waits(t, untilUs)) {
+                    held.rehold(e, t);
+                    continue;
                 }
-                k++;
-            } else {
-                HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), e); // legacy IMU/APS events go straight on
+                released++;
+                if (warp) {
+                    if (piece == null || t < s0 || t >= s1) {
+                        if (piece != null) {
+                            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                        }
+                        piece = stabilizer.selectPiece(t);
+                        s0 = piece.startUs();
+                        s1 = piece.endUs();
+                        pieceN = 0;
+                        pieceOff = 0;
+                    }
+                    pieceN++;
+                    int p = piece.map(e.x, ym1 - e.y);
+                    if (p == ConstantWarp.OFF_ARRAY) {
+                        pieceOff++;
+                        if (drop) {
+                            offArrayDropped++;
+                            continue;
+                        }
+                        e.setFilteredOut(true);
+                        offArrayFlagged++;
+                    } else {
+                        moveTo(e, ConstantWarp.xOf(p), ConstantWarp.yOf(p), ym1, ex);
+                        eventsOut++;
+                    }
+                } else {
+                    eventsOut++;
+                }
+            } // legacy IMU/APS events stay, in their place among the DVS events
+            if (kept != i) {
+                el[i] = el[kept];
+                el[kept] = e;
             }
+            kept++;
         }
         if (piece != null) {
-            stabilizer.countWarped(pieceEvents, pieceOff, OutputMode.FLAG);
-            piece = null;
+            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
         }
         if (!warp) {
             passedThrough += released;
         }
+        if (front > 0) {
+            releaseInFront(in, kept, front, warp && !unwarpHeld);
+        } else {
+            in.setSize(kept);
+        }
         held.endRehold();
-        return out;
+        return in;
     }
 
-    /** The piece {@link #release} warps with, its bounds and its counts; null between packets. */
-    private ConstantWarp piece;
-    private long pieceStartUs;
-    private long pieceEndUs;
-    private int pieceEvents;
-    private int pieceOff;
+    private void ensureReleased(int n) {
+        if (releasedHeld.length < n) {
+            releasedHeld = new int[Math.max(n, releasedHeld.length * 2)];
+            releasedHeldPx = new int[releasedHeld.length];
+        }
+    }
 
-    /** Copies src (at unwrapped time t) into the next output event, warped when {@code warp}, per the off-array policy. */
-    private void release(OutputEventIterator oi, BasicEvent src, long t, boolean warp) {
-        if (!warp) {
-            HeldEvents.copyEvent((BasicEvent) oi.nextOutput(), src);
-            eventsOut++;
-            return;
+    /**
+     * Puts the {@code front} released held events before the packet's {@code kept} events: the kept
+     * references move right, the objects after them (freed, or the packet's spare ones) come to the
+     * front and take the held events' fields, warped to the pixels found when they were released.
+     */
+    private void releaseInFront(EventPacket<? extends BasicEvent> in, int kept, int front, boolean warped) {
+        BasicEvent[] el = in.getElementData();
+        if (el.length < kept + front) {
+            in.allocate(kept + front); // keeps the packet's objects (its size is still the input's)
+            el = in.getElementData();
         }
-        if (piece == null || t < pieceStartUs || t >= pieceEndUs) {
-            if (piece != null) {
-                stabilizer.countWarped(pieceEvents, pieceOff, OutputMode.FLAG);
+        if (frontObjects.length < front) {
+            frontObjects = new BasicEvent[Math.max(front, frontObjects.length * 2)];
+        }
+        final BasicEvent[] fo = frontObjects;
+        System.arraycopy(el, kept, fo, 0, front);
+        System.arraycopy(el, 0, el, front, kept);
+        System.arraycopy(fo, 0, el, 0, front);
+        Arrays.fill(fo, 0, front, null);
+        final int ym1 = sizeYm1;
+        final EventExtractor2D ex = extractor;
+        for (int q = 0; q < front; q++) {
+            BasicEvent d = el[q];
+            HeldEvents.copyEvent(d, held.event(releasedHeld[q]));
+            if (warped) {
+                int p = releasedHeldPx[q];
+                if (p == ConstantWarp.OFF_ARRAY) {
+                    d.setFilteredOut(true);
+                } else {
+                    moveTo(d, ConstantWarp.xOf(p), ConstantWarp.yOf(p), ym1, ex);
+                }
             }
-            piece = stabilizer.selectPiece(t);
-            pieceStartUs = piece.startUs();
-            pieceEndUs = piece.endUs();
-            pieceEvents = 0;
-            pieceOff = 0;
         }
-        pieceEvents++;
-        int p = piece.map(src.x, sizeYm1 - src.y);
-        if (p == ConstantWarp.OFF_ARRAY) {
-            pieceOff++;
-            if (offArrayPolicy == OutputMode.DROP) {
-                offArrayDropped++;
-                return;
-            }
-            BasicEvent d = (BasicEvent) oi.nextOutput();
-            HeldEvents.copyEvent(d, src);
-            d.setFilteredOut(true);
-            offArrayFlagged++;
-            return;
-        }
-        BasicEvent d = (BasicEvent) oi.nextOutput();
-        HeldEvents.copyEvent(d, src);
-        eventsOut++;
-        moveTo(d, ConstantWarp.xOf(p), ConstantWarp.yOf(p), sizeYm1, extractor);
+        in.setSize(kept + front);
     }
 
     String summary() {

@@ -114,8 +114,9 @@ class ImuSteadicamPoliciesTest {
 
     /**
      * BUFFER keeps events of one packet for the next: a source that refills one input packet for every
-     * slice (as jAER's player does) must get the same output as one that brings a new packet each time,
-     * and no output event may be an object of the input packet.
+     * slice (as jAER's player does) must get the same output as one that brings a new packet each time.
+     * The events come back in the input packet itself (warped in place); those held are copies, so the
+     * refill cannot change them.
      */
     @Test
     void bufferedEventsSurviveTheReuseOfTheInputPacket() {
@@ -145,11 +146,7 @@ class ImuSteadicamPoliciesTest {
             if (res == null) {
                 continue; // as FilterRuns: nothing came out of this slice
             }
-            java.util.Set<Object> inputObjects = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
-            inputObjects.addAll(java.util.Arrays.asList(in.getElementData()));
-            for (int i = 0; i < res.getSize(); i++) {
-                assertFalse(inputObjects.contains(res.getEvent(i)), "slice " + s + ": output event " + i + " is an input object");
-            }
+            assertTrue(res == in, "slice " + s + ": the input packet comes back");
             FilterRuns.collect(res, got);
         }
         assertTrue(reused.engine().heldEvents() > 0, "events were held across slices");
