@@ -7,6 +7,8 @@ import io.github.imusteadicam.sim.ShakeMotion;
 import io.github.imusteadicam.sim.SimulatedRecording;
 import io.github.imusteadicam.sim.SimulationPresets;
 import io.github.imusteadicam.sim.SyntheticDavis;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -30,7 +32,8 @@ import net.sf.jaer.eventprocessing.filter.Steadicam;
  *
  * <p>Each round refills every polarity packet from the simulated events (untimed: the filters change
  * events in place), then times chain.filterBundle over all slices. The filters are timed in turn within
- * every round (order rotating), so that machine noise hits them alike; medians over rounds are printed.
+ * every round (order rotating), so that machine noise hits them alike; medians over rounds are printed,
+ * of wall time and of the thread's CPU time (the honest figure on a loaded machine).
  */
 public final class JaerFilterBenchmark {
 
@@ -95,6 +98,8 @@ public final class JaerFilterBenchmark {
 
         int n = entries.size();
         double[][] nsPerEvent = new double[n][rounds];
+        double[][] cpuNsPerEvent = new double[n][rounds];
+        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         int warmup = 8;
         for (int r = -warmup; r < rounds; r++) {
             for (int k = 0; k < n; k++) {
@@ -102,6 +107,7 @@ public final class JaerFilterBenchmark {
                 Entry e = entries.get(i);
                 refill(e.packets, sp, chip);
                 e.filter.resetFilter();
+                long c0 = threads.getCurrentThreadCpuTime();
                 long t0 = System.nanoTime();
                 for (int s = 0; s < sp.slices.size(); s++) {
                     PacketBundle b = new PacketBundle();
@@ -110,27 +116,33 @@ public final class JaerFilterBenchmark {
                     e.chain.filterBundle(b);
                 }
                 long t1 = System.nanoTime();
+                long c1 = threads.getCurrentThreadCpuTime();
                 if (!e.filter.isFilterEnabled()) {
                     throw new IllegalStateException(e.name + " was disabled by the chain (it threw)");
                 }
                 if (r >= 0) {
                     nsPerEvent[i][r] = (double) (t1 - t0) / events;
+                    cpuNsPerEvent[i][r] = (double) (c1 - c0) / events;
                 }
             }
         }
         double base = median(nsPerEvent[0]);
         System.out.printf(Locale.ROOT, "%s, %d events of the simulated Fig. 5 shake in %d slices of 10 ms, %d rounds (+%d warm-up)%n",
                 System.getProperty("java.vm.name") + " " + System.getProperty("java.version"), events, sp.slices.size(), rounds, warmup);
-        System.out.printf(Locale.ROOT, "%-26s %12s %12s %12s %12s%n", "filter", "median ns/ev", "min ns/ev", "added ns/ev", "added IQR");
+        System.out.printf(Locale.ROOT, "%-26s %12s %12s %12s %12s %12s %12s%n", "filter", "median ns/ev", "min ns/ev", "added ns/ev",
+                "added IQR", "CPU ns/ev", "added CPU");
         for (int i = 0; i < n; i++) {
             double[] added = new double[rounds];
+            double[] addedCpu = new double[rounds];
             for (int r = 0; r < rounds; r++) {
                 added[r] = nsPerEvent[i][r] - nsPerEvent[0][r];
+                addedCpu[r] = cpuNsPerEvent[i][r] - cpuNsPerEvent[0][r];
             }
             double[] sorted = added.clone();
             Arrays.sort(sorted);
-            System.out.printf(Locale.ROOT, "%-26s %12.2f %12.2f %12.2f %5.2f..%5.2f%n", entries.get(i).name, median(nsPerEvent[i]),
-                    Arrays.stream(nsPerEvent[i]).min().getAsDouble(), median(added), sorted[rounds / 4], sorted[3 * rounds / 4]);
+            System.out.printf(Locale.ROOT, "%-26s %12.2f %12.2f %12.2f %5.2f..%5.2f %12.2f %12.2f%n", entries.get(i).name,
+                    median(nsPerEvent[i]), Arrays.stream(nsPerEvent[i]).min().getAsDouble(), median(added), sorted[rounds / 4],
+                    sorted[3 * rounds / 4], median(cpuNsPerEvent[i]), median(addedCpu));
         }
         System.out.printf(Locale.ROOT, "baseline median %.2f ns/event; ImuSteadicam status: %s%n", base, ours.getStatus());
         System.exit(0); // the chip's threads are not daemons

@@ -44,8 +44,8 @@ final class PacketStabilizer {
 
     /** Unwrapped times of the packet's DVS events (not filtered out), in packet order ({@link #unwrapTimes}). */
     private long[] timesUs = new long[1 << 16];
-    /** The same events' raw times, before they are unwrapped. */
-    private int[] rawUs = new int[1 << 16];
+    /** The newest of {@link #timesUs}; Long.MIN_VALUE when the packet has no DVS event. */
+    private long packetNewestUs;
     /** Event objects moved to the front of the packet for the held events released ({@link #buffered}). */
     private BasicEvent[] frontObjects = new BasicEvent[1024];
     /** The released held events: their index in the held store, and their warped pixel (or OFF_ARRAY). */
@@ -219,32 +219,46 @@ final class PacketStabilizer {
 
     /**
      * Unwraps the times of the packet's DVS events (not filtered out) into {@link #timesUs}, in packet
-     * order, resetting on a jump as the walk would; returns how many there are.
+     * order, resetting on a jump as the walk would; returns how many there are. Their newest time goes
+     * to {@link #packetNewestUs}.
      */
     private int unwrapTimes(EventPacket<? extends BasicEvent> in, boolean legacy) {
         final int size = in.getSize();
-        if (rawUs.length < size) {
-            rawUs = new int[Math.max(size, rawUs.length * 2)];
-            timesUs = new long[rawUs.length];
+        if (timesUs.length < size) {
+            timesUs = new long[Math.max(size, timesUs.length * 2)];
         }
         final BasicEvent[] el = in.getElementData();
-        final int[] raw = rawUs;
         final long[] ts = timesUs;
+        final TimestampUnwrapper clock = eventClock;
+        long newest = Long.MIN_VALUE;
         int n = 0;
-        for (int i = nextDvs(el, legacy, 0, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
-            raw[n++] = el[i].timestamp;
-        }
-        // then the times in one run (one call per jump): unwrapped one by one, the clock's state made
-        // a store-to-load chain through memory
-        for (int k = 0; k < n; ) {
-            k = eventClock.unwrapRun(raw, ts, k, n);
-            if (eventClock.jumped()) {
-                ts[k - 1] = eventJump();
+        int i = nextDvs(el, legacy, 0, size);
+        while (i < size) {
+            long t = clock.unwrap(el[i].timestamp); // the first event, or one after a jump, through the clock
+            if (clock.jumped()) {
+                t = eventJump();
             }
+            ts[n++] = t;
+            newest = Math.max(newest, t);
+            // then up to the next jump with the clock's state in registers, moved once at the end
+            int last = clock.lastRawUs();
+            long us = clock.lastUs();
+            for (i = nextDvs(el, legacy, i + 1, size); i < size; i = nextDvs(el, legacy, i + 1, size)) {
+                int raw = el[i].timestamp;
+                if (clock.isJump(last, raw)) {
+                    break;
+                }
+                us = TimestampUnwrapper.step(us, last, raw);
+                last = raw;
+                ts[n++] = us;
+                newest = Math.max(newest, us);
+            }
+            clock.advanceTo(last, us);
         }
         if (n > 0) {
             newestEventUs = Math.max(newestEventUs, ts[n - 1]);
         }
+        packetNewestUs = newest;
         return n;
     }
 
@@ -434,9 +448,7 @@ final class PacketStabilizer {
         for (int k = 0; k < hc; k++) {
             newestUs = Math.max(newestUs, held.timestampUs(k));
         }
-        for (int j = 0; j < n; j++) {
-            newestUs = Math.max(newestUs, ts[j]);
-        }
+        newestUs = Math.max(newestUs, packetNewestUs);
         final long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
         final long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
         final int forced = hc + n - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on (held first, then the packet's)

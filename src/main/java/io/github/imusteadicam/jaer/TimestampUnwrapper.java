@@ -87,7 +87,7 @@ public final class TimestampUnwrapper {
     }
 
     /** Whether the step from {@code fromRawUs} to {@code rawUs} goes back by more than the threshold. */
-    private boolean isJump(int fromRawUs, int rawUs) {
+    boolean isJump(int fromRawUs, int rawUs) {
         return rawUs - fromRawUs < -jumpThresholdUs; // int arithmetic: a step across the overflow stays small
     }
 

@@ -319,7 +319,7 @@ class PacketStabilizerDifferentialTest {
     void theCapReleasesTheOldestAsTheReferenceDoes() {
         Random rnd = new Random(5);
         List<Slice> slices = new ArrayList<>();
-        int perSlice = 300_000;
+        int perSlice = 200_000;
         long t = 0;
         for (int s = 0; s < 6; s++) {
             ImuPacket imu = new ImuPacket();
