@@ -76,6 +76,7 @@ class PacketStabilizerDifferentialTest {
         int slices = 30 + rnd.nextInt(40);
         long sliceUs = imuStartUs > 0 ? 30_000 + rnd.nextInt(20_000) : 1000 + rnd.nextInt(12_000);
         int jumpAt = rnd.nextInt(3) == 0 ? 5 + rnd.nextInt(slices - 5) : -1;
+        long jumpAtUs = jumpAt < 0 ? Long.MAX_VALUE : jumpAt * sliceUs + rnd.nextInt((int) sliceUs); // a rewind inside a slice
         long jumpUs = 200_000 + rnd.nextInt(800_000);
         int resetAt = rnd.nextInt(4) == 0 ? 3 + rnd.nextInt(slices - 3) : -1;
         int extrapolateFrom = rnd.nextInt(4) == 0 ? 3 + rnd.nextInt(slices - 3) : -1;
@@ -98,13 +99,12 @@ class PacketStabilizerDifferentialTest {
         for (int s = 0; s < slices; s++) {
             long t0 = s * sliceUs;
             long t1 = t0 + sliceUs;
-            long offset = base - (jumpAt >= 0 && s >= jumpAt ? jumpUs : 0);
             ImuPacket imu = new ImuPacket();
             List<IMUSample> imuHere = new ArrayList<>();
             while (imuNext < imuTimes.size() && imuTimes.get(imuNext)[0] < t1 - lateUs) {
                 long t = imuTimes.get(imuNext)[0];
                 // an IMU sample of before the jump is on the old timeline, like the events of its time
-                long imuOffset = base - (jumpAt >= 0 && t >= jumpAt * sliceUs ? jumpUs : 0);
+                long imuOffset = base - (t >= jumpAtUs ? jumpUs : 0);
                 float[] r = imuRates.get(imuNext);
                 IMUSample smp = imu.nextOutput();
                 smp.setFromPhysicalUnits((int) (t + imuOffset), 0f, -1f, 0f, r[0], r[1], r[2], 25f);
@@ -121,8 +121,9 @@ class PacketStabilizerDifferentialTest {
             int k = 0;
             for (int i = 0; i < n; i++) {
                 long t = ts[i] - (rnd.nextInt(20) == 0 ? rnd.nextInt(6) : 0); // a DAVIS's few us of disorder
+                long offset = base - (t >= jumpAtUs ? jumpUs : 0);
                 if (legacy) {
-                    while (k < imuHere.size() && imuHere.get(k).getTimestampUs() - offset <= t) {
+                    while (k < imuHere.size() && imuHere.get(k).getTimestampUs() - offset <= t) { // (IMU events in time order)
                         IMUSample smp = imuHere.get(k++);
                         ev.add(new Spec(Spec.IMU, smp.getTimestampUs(), 0, 0, false, false, smp, 0));
                     }
@@ -131,7 +132,9 @@ class PacketStabilizerDifferentialTest {
                                 rnd.nextInt(4) == 0, null, rnd.nextInt(1024)));
                     }
                 }
-                ev.add(new Spec(Spec.DVS, (int) (t + offset), rnd.nextInt(240), rnd.nextInt(180), rnd.nextBoolean(),
+                // now and then one event far ahead (a corrupted time): it moves the buffer bound, and the next is a jump
+                long outlierUs = rnd.nextInt(3000) == 0 ? 150_000 + rnd.nextInt(300_000) : 0;
+                ev.add(new Spec(Spec.DVS, (int) (t + offset + outlierUs), rnd.nextInt(240), rnd.nextInt(180), rnd.nextBoolean(),
                         rnd.nextInt(40) == 0, null, 0));
             }
             while (legacy && k < imuHere.size()) {
