@@ -51,17 +51,6 @@ final class PacketStabilizer {
     /** The released held events: their index in the held store, and their warped pixel (or OFF_ARRAY). */
     private int[] releasedHeld = new int[1024];
     private int[] releasedHeldPx = new int[1024];
-    /** Per packet event in {@link #release}: whether it stays in the packet. */
-    private boolean[] keep = new boolean[1 << 16];
-    /** The events a one-pass try warped, with their coordinates and address before, to undo it. */
-    private int[] undoAt = new int[1 << 16];
-    private int[] undoXy = new int[1 << 16];
-    private int[] undoAddress = new int[1 << 16];
-    /** The pieces {@link #release} warped with: a time in each, its events and those off the array. */
-    private long[] piecesUs = new long[256];
-    private int[] pieceEvents = new int[256];
-    private int[] pieceOffArray = new int[256];
-    private int pieces;
 
     private int sizeYm1;
     private EventExtractor2D extractor;
@@ -439,27 +428,11 @@ final class PacketStabilizer {
      * wait. The packet's released events are warped where they lie; those that wait are copied into
      * {@link HeldEvents} and their objects, with the events dropped, compacted out; the held events
      * released go in front, copied into the freed objects (the packet grows only if they are more).
-     *
-     * <p>Usually one pass over the events does it all, their times unwrapped on the way. A packet
-     * whose decisions need its times first (a timestamp jump resets before anything is decided; an
-     * event beyond the buffer limit moves the bound; no IMU yet; the cap) is undone and done in two.
      */
     private EventPacket<? extends BasicEvent> buffered(EventPacket<? extends BasicEvent> in, boolean legacy, boolean flushAll) {
         final int h = held.size();
         final boolean unwarpHeld = held.releaseUnwarpedPending();
         final int hc = unwarpHeld ? 0 : h; // held events that are candidates (after a reset all go out unchanged)
-        if (!flushAll && presence.imuSeen() && stabilizer.hasImu() && eventClock.isStarted()
-                && hc + in.getSize() <= HoldBack.MAX_HELD_EVENTS) {
-            long coveredUs = stabilizer.interpolatedUntilUs();
-            long heldNewestUs = Long.MIN_VALUE;
-            for (int k = 0; k < hc; k++) {
-                heldNewestUs = Math.max(heldNewestUs, held.timestampUs(k));
-            }
-            if ((heldNewestUs == Long.MIN_VALUE || heldNewestUs - bufferLimitUs <= coveredUs)
-                    && release(in, legacy, h, unwarpHeld, coveredUs, 0, true, true)) {
-                return in;
-            }
-        }
         final int n = unwrapTimes(in, legacy);
         eventsIn += n;
         final boolean noImu = passThrough(n);
@@ -468,50 +441,38 @@ final class PacketStabilizer {
             eventsOut += n;
             return in;
         }
+
         // decide: release when covered by IMU, older than the bound, or beyond the memory bound
-        long newestUs = packetNewestUs;
+        final long[] ts = timesUs;
+        long newestUs = Long.MIN_VALUE;
         for (int k = 0; k < hc; k++) {
             newestUs = Math.max(newestUs, held.timestampUs(k));
         }
+        newestUs = Math.max(newestUs, packetNewestUs);
         final long coveredUs = stabilizer.hasImu() ? stabilizer.interpolatedUntilUs() : Long.MIN_VALUE;
         final long untilUs = (flushAll || noImu) ? Long.MAX_VALUE : Math.max(coveredUs, newestUs - bufferLimitUs);
         final int forced = hc + n - HoldBack.MAX_HELD_EVENTS; // the oldest beyond the cap go on (held first, then the packet's)
-        release(in, legacy, h, unwarpHeld, untilUs, forced, !noImu && stabilizer.hasImu(), false);
-        return in;
-    }
-
-    /**
-     * Releases (warped when {@code warp}) or holds the held events and the packet's: an event waits
-     * when its time is at or after {@code untilUs} and its place among the candidates (held first)
-     * is at or after {@code forced}. {@code onePass}: the packet's times are unwrapped here, with
-     * {@code untilUs} the IMU's cover; on a jump, or an event more than the buffer limit newer than
-     * that, everything is undone and false returned. Otherwise the times are {@link #unwrapTimes}'s.
-     */
-    private boolean release(EventPacket<? extends BasicEvent> in, boolean legacy, int h, boolean unwarpHeld,
-            long untilUs, int forced, boolean warp, boolean onePass) {
-        final int hc = unwarpHeld ? 0 : h;
+        final boolean warp = !noImu && stabilizer.hasImu();
         final boolean drop = offArrayPolicy == OutputMode.DROP;
         final int ym1 = sizeYm1;
-        long out = 0;
-        long flagged = 0;
-        long dropped = 0;
-        long released = 0;
         held.beginRehold(in);
-        pieces = 0;
 
         // the held events first, in their order: they wait again, or are released (warped, not yet written)
         int front = 0;
+        int released = 0;
         if (unwarpHeld) {
             ensureReleased(h);
             for (int k = 0; k < h; k++) {
                 releasedHeld[k] = k;
             }
             front = h;
-            out += h;
+            eventsOut += h;
         }
         ConstantWarp piece = null;
         long s0 = 0;
         long s1 = 0;
+        int pieceN = 0;
+        int pieceOff = 0;
         ensureReleased(hc);
         for (int k = 0; k < hc; k++) {
             BasicEvent e = held.event(k);
@@ -524,147 +485,93 @@ final class PacketStabilizer {
             int p = 0;
             if (warp) {
                 if (piece == null || t < s0 || t >= s1) {
-                    piece = newPiece(t);
+                    if (piece != null) {
+                        stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                    }
+                    piece = stabilizer.selectPiece(t);
                     s0 = piece.startUs();
                     s1 = piece.endUs();
+                    pieceN = 0;
+                    pieceOff = 0;
                 }
-                pieceEvents[pieces - 1]++;
+                pieceN++;
                 p = piece.map(e.x, ym1 - e.y);
                 if (p == ConstantWarp.OFF_ARRAY) {
-                    pieceOffArray[pieces - 1]++;
+                    pieceOff++;
                     if (drop) {
-                        dropped++;
+                        offArrayDropped++;
                         continue;
                     }
-                    flagged++;
+                    offArrayFlagged++;
                 } else {
-                    out++;
+                    eventsOut++;
                 }
             } else {
-                out++;
+                eventsOut++;
             }
             releasedHeld[front] = k;
             releasedHeldPx[front] = p;
             front++;
         }
 
-        // then the packet's events where they lie; which stay is marked, and they are compacted after
+        // then the packet's events where they lie: kept ones compacted forward (reference moves only)
         final BasicEvent[] el = in.getElementData();
         final int size = in.getSize();
         final EventExtractor2D ex = extractor;
-        if (keep.length < size) {
-            keep = new boolean[Math.max(size, keep.length * 2)];
-            undoAt = new int[keep.length];
-            undoXy = new int[keep.length];
-            undoAddress = new int[keep.length];
-        }
-        final boolean[] kp = keep;
-        final long[] ts = timesUs;
-        final TimestampUnwrapper clock = eventClock;
-        final long limitUs = bufferLimitUs;
-        int lastRaw = clock.lastRawUs();
-        long lastUs = clock.lastUs();
-        int firstGone = size;
-        int undo = 0;
+        int kept = 0;
         int j = 0;
         for (int i = 0; i < size; i++) {
             BasicEvent e = el[i];
             if (e.isFilteredOut()) {
-                kp[i] = false; // filtered out before: not passed on (the object stays in the packet, behind)
-                firstGone = Math.min(firstGone, i);
-                continue;
+                continue; // filtered out before: not passed on (the objects stay in the packet, behind)
             }
-            kp[i] = true;
-            if (legacy && !((ApsDvsEvent) e).isDVSEvent()) {
-                continue; // legacy IMU/APS events stay, in their place among the DVS events
-            }
-            long t;
-            if (onePass) {
-                int raw = e.timestamp;
-                if (clock.isJump(lastRaw, raw)) {
-                    undo(el, undo);
-                    return false;
-                }
-                t = TimestampUnwrapper.step(lastUs, lastRaw, raw);
-                if (t - limitUs > untilUs) {
-                    undo(el, undo);
-                    return false;
-                }
-                lastRaw = raw;
-                lastUs = t;
-            } else {
-                t = ts[j];
-            }
-            if (hc + j++ >= forced && HoldBack.waits(t, untilUs)) {
-                held.rehold(e, t);
-                kp[i] = false;
-                firstGone = Math.min(firstGone, i);
-                continue;
-            }
-            released++;
-            if (!warp) {
-                out++;
-                continue;
-            }
-            if (piece == null || t < s0 || t >= s1) {
-                piece = newPiece(t);
-                s0 = piece.startUs();
-                s1 = piece.endUs();
-            }
-            pieceEvents[pieces - 1]++;
-            int p = piece.map(e.x, ym1 - e.y);
-            if (p == ConstantWarp.OFF_ARRAY) {
-                pieceOffArray[pieces - 1]++;
-                if (drop) {
-                    dropped++;
-                    kp[i] = false;
-                    firstGone = Math.min(firstGone, i);
+            if (!legacy || ((ApsDvsEvent) e).isDVSEvent()) {
+                long t = ts[j];
+                if (hc + j++ >= forced && HoldBack.waits(t, untilUs)) {
+                    held.rehold(e, t);
                     continue;
                 }
-                if (onePass) {
-                    undoAt[undo] = i;
-                    undoXy[undo] = e.x & 0xFFFF | e.y << 16;
-                    undoAddress[undo++] = e.address;
+                released++;
+                if (warp) {
+                    if (piece == null || t < s0 || t >= s1) {
+                        if (piece != null) {
+                            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                        }
+                        piece = stabilizer.selectPiece(t);
+                        s0 = piece.startUs();
+                        s1 = piece.endUs();
+                        pieceN = 0;
+                        pieceOff = 0;
+                    }
+                    pieceN++;
+                    int p = piece.map(e.x, ym1 - e.y);
+                    if (p == ConstantWarp.OFF_ARRAY) {
+                        pieceOff++;
+                        if (drop) {
+                            offArrayDropped++;
+                            continue;
+                        }
+                        e.setFilteredOut(true);
+                        offArrayFlagged++;
+                    } else {
+                        moveTo(e, ConstantWarp.xOf(p), ConstantWarp.yOf(p), ym1, ex);
+                        eventsOut++;
+                    }
+                } else {
+                    eventsOut++;
                 }
-                e.setFilteredOut(true);
-                flagged++;
-            } else {
-                if (onePass) {
-                    undoAt[undo] = i;
-                    undoXy[undo] = e.x & 0xFFFF | e.y << 16;
-                    undoAddress[undo++] = e.address;
-                }
-                moveTo(e, ConstantWarp.xOf(p), ConstantWarp.yOf(p), ym1, ex);
-                out++;
-            }
-        }
-
-        // done: the counts, the clock, and the packet's new order
-        if (onePass) {
-            eventsIn += j;
-            if (j > 0) {
-                clock.advanceTo(lastRaw, lastUs);
-                newestEventUs = Math.max(newestEventUs, lastUs);
-            }
-        }
-        for (int q = 0; q < pieces; q++) {
-            stabilizer.selectPiece(piecesUs[q]); // again, so that the counts go to that piece's kind
-            stabilizer.countWarped(pieceEvents[q], pieceOffArray[q], OutputMode.FLAG);
-        }
-        eventsOut += out;
-        offArrayFlagged += flagged;
-        offArrayDropped += dropped;
-        if (!warp) {
-            passedThrough += released;
-        }
-        int kept = firstGone;
-        for (int i = firstGone + 1; i < size; i++) {
-            if (kp[i]) {
-                BasicEvent e = el[i];
+            } // legacy IMU/APS events stay, in their place among the DVS events
+            if (kept != i) {
                 el[i] = el[kept];
                 el[kept] = e;
-                kept++;
             }
+            kept++;
+        }
+        if (piece != null) {
+            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+        }
+        if (!warp) {
+            passedThrough += released;
         }
         if (front > 0) {
             releaseInFront(in, kept, front, warp && !unwarpHeld);
@@ -672,32 +579,7 @@ final class PacketStabilizer {
             in.setSize(kept);
         }
         held.endRehold();
-        return true;
-    }
-
-    /** Selects the piece of time t and starts its counts (given to the core once the packet is done). */
-    private ConstantWarp newPiece(long t) {
-        if (pieces == piecesUs.length) {
-            piecesUs = Arrays.copyOf(piecesUs, pieces * 2);
-            pieceEvents = Arrays.copyOf(pieceEvents, pieces * 2);
-            pieceOffArray = Arrays.copyOf(pieceOffArray, pieces * 2);
-        }
-        piecesUs[pieces] = t;
-        pieceEvents[pieces] = 0;
-        pieceOffArray[pieces] = 0;
-        pieces++;
-        return stabilizer.selectPiece(t);
-    }
-
-    /** Puts the first {@code n} events warped by a one-pass try back as they came. */
-    private void undo(BasicEvent[] el, int n) {
-        for (int u = 0; u < n; u++) {
-            BasicEvent e = el[undoAt[u]];
-            e.x = (short) undoXy[u];
-            e.y = (short) (undoXy[u] >> 16);
-            e.address = undoAddress[u];
-            e.setFilteredOut(false);
-        }
+        return in;
     }
 
     private void ensureReleased(int n) {
