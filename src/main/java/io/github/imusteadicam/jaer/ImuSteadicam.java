@@ -128,7 +128,7 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
             if (engine == null) {
                 return in;
             }
-            EventPacket<? extends BasicEvent> result = engine.stabilize(in, this::ownOutputPacket);
+            EventPacket<? extends BasicEvent> result = engine.stabilize(in);
             afterPacket(engine);
             return result;
         } catch (RuntimeException | LinkageError e) {
@@ -146,12 +146,6 @@ public class ImuSteadicam extends EventFilter2D implements FrameAnnotater {
     /** Unexpected exceptions caught so far (for the status and tests). */
     long faultCount() {
         return faults.count();
-    }
-
-    @SuppressWarnings("unchecked")
-    private EventPacket<? extends BasicEvent> ownOutputPacket(EventPacket<? extends BasicEvent> in) {
-        checkOutputPacketEventType(in);
-        return (EventPacket<? extends BasicEvent>) out;
     }
 
     @Override
