@@ -1,6 +1,7 @@
 package io.github.imusteadicam.jaer;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import eu.seebetter.ini.chips.davis.imu.IMUSample;
@@ -8,9 +9,23 @@ import io.github.imusteadicam.core.HoldBack;
 import io.github.imusteadicam.core.Stabilizer;
 import io.github.imusteadicam.core.StabilizerStats;
 import io.github.imusteadicam.core.warp.OutputMode;
+import java.io.IOException;
+import java.io.InputStream;
 import java.lang.reflect.Field;
+import java.nio.ByteBuffer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.HexFormat;
+import java.util.IdentityHashMap;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Random;
 import net.sf.jaer.event.ApsDvsEvent;
 import net.sf.jaer.event.ApsDvsEventPacket;
@@ -24,11 +39,13 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * The BUFFER path, which warps in place and copies only the events that wait, against the reference
- * that copied every released event into an output packet ({@link ReferenceBufferedStabilizer}): on
+ * The BUFFER path, which warps in place and copies only the events that wait, gives the output of the
+ * engine before it did (commit 522beb5, which copied every released event into an output packet): on
  * randomized packets (both packet kinds, IMU late by 0 to 50 ms before or after the events, timestamp
- * jumps and wraps, DROP and FLAG, resets, switches to EXTRAPOLATE, no IMU) every output event (order and
- * fields) and every counter must be the same after every packet.
+ * jumps and wraps, DROP and FLAG, resets, switches to EXTRAPOLATE, no IMU) and at the cap, a SHA-256 over
+ * every output event (order and fields) and every counter after every packet must equal the digest that
+ * engine gave, committed in {@value #DIGESTS}. A change of behaviour made on purpose: check it, then copy
+ * the digests a failing run writes to the build directory over that file.
  */
 class PacketStabilizerDifferentialTest {
     static SteadicamTestChips.Davis240TestChip chip;
@@ -117,7 +134,7 @@ class PacketStabilizerDifferentialTest {
             for (int i = 0; i < n; i++) {
                 ts[i] = t0 + (long) ((double) sliceUs * rnd.nextDouble());
             }
-            java.util.Arrays.sort(ts);
+            Arrays.sort(ts);
             int k = 0;
             for (int i = 0; i < n; i++) {
                 long t = ts[i] - (rnd.nextInt(20) == 0 ? rnd.nextInt(6) : 0); // a DAVIS's few us of disorder
@@ -180,8 +197,11 @@ class PacketStabilizerDifferentialTest {
 
     static final int FIELDS = 13;
 
-    /** Every field a later filter can see, of every event in the packet, in order: {@link #FIELDS} numbers an event. */
-    static long[] fields(EventPacket<? extends BasicEvent> p) {
+    /**
+     * Every field a later filter can see, of every event in the packet, in order: {@link #FIELDS} numbers an
+     * event; an event's IMU sample is its number in the scenario ({@link #imuIds}), -1 for none.
+     */
+    static long[] fields(EventPacket<? extends BasicEvent> p, Map<IMUSample, Integer> imuIds) {
         long[] out = new long[p.getSize() * FIELDS];
         for (int i = 0; i < p.getSize(); i++) {
             BasicEvent e = p.getEvent(i);
@@ -198,26 +218,24 @@ class PacketStabilizerDifferentialTest {
             if (e instanceof ApsDvsEvent a) {
                 out[k + 9] = a.getReadoutType().ordinal();
                 out[k + 10] = a.getAdcSample();
-                out[k + 11] = System.identityHashCode(a.getImuSample());
+                out[k + 11] = a.getImuSample() == null ? -1 : imuIds.getOrDefault(a.getImuSample(), -2);
                 out[k + 12] = a.getColorFilter().ordinal();
             }
         }
         return out;
     }
 
-    static void assertSameEvents(EventPacket<? extends BasicEvent> expected, EventPacket<? extends BasicEvent> actual, String where) {
-        long[] a = fields(expected);
-        long[] b = fields(actual);
-        if (java.util.Arrays.equals(a, b)) {
-            return;
+    /** The scenario's IMU samples carried by events, numbered in the order they were made. */
+    static Map<IMUSample, Integer> imuIds(Scenario sc) {
+        Map<IMUSample, Integer> ids = new IdentityHashMap<>();
+        for (Slice sl : sc.slices()) {
+            for (Spec s : sl.events()) {
+                if (s.imu() != null) {
+                    ids.putIfAbsent(s.imu(), ids.size());
+                }
+            }
         }
-        int i = Math.max(0, java.util.Arrays.mismatch(a, b)) / FIELDS;
-        assertEquals(i < expected.getSize() ? expected.getEvent(i).toString() : "(none)",
-                i < actual.getSize() ? actual.getEvent(i).toString() : "(none)",
-                where + ": output event " + i + " of " + expected.getSize() + " (got " + actual.getSize() + ")");
-        assertEquals(java.util.Arrays.toString(java.util.Arrays.copyOfRange(a, i * FIELDS, Math.min(a.length, (i + 1) * FIELDS))),
-                java.util.Arrays.toString(java.util.Arrays.copyOfRange(b, i * FIELDS, Math.min(b.length, (i + 1) * FIELDS))),
-                where + ": fields of output event " + i);
+        return ids;
     }
 
     static String counters(PacketStabilizer e) {
@@ -227,16 +245,12 @@ class PacketStabilizerDifferentialTest {
                 + " core " + stats(e.stabilizer().stats()) + " | " + e.summary();
     }
 
-    static String counters(ReferenceBufferedStabilizer e) {
-        return "in " + e.eventsIn + " out " + e.eventsOut + " flagged " + e.offArrayFlagged + " dropped " + e.offArrayDropped
-                + " passed " + e.passedThrough + " held " + e.heldEvents() + " jumps " + e.jumpResets + " imu " + e.imuSamplesIn
-                + " noImuNow " + e.noImuDecidedNow + " late " + e.imuArrivesLate() + " noImu " + e.presence.noImu()
-                + " core " + stats(e.stabilizer().stats()) + " | " + e.summary();
-    }
-
+    /** The core's counts, by field name. */
     static String stats(StabilizerStats s) {
         StringBuilder b = new StringBuilder();
-        for (Field f : StabilizerStats.class.getFields()) {
+        Field[] fs = StabilizerStats.class.getFields();
+        Arrays.sort(fs, Comparator.comparing(Field::getName));
+        for (Field f : fs) {
             try {
                 b.append(f.getName()).append('=').append(f.get(s)).append(' ');
             } catch (IllegalAccessException e) {
@@ -246,80 +260,144 @@ class PacketStabilizerDifferentialTest {
         return b.toString();
     }
 
-    /** Runs a scenario through both engines; returns the number of events held at some point, for the coverage checks. */
-    static long[] runBoth(Scenario sc) {
+    /** SHA-256 over a scenario's output, packet after packet: the events' fields, then the counters. */
+    static final class RunDigest {
+        private final MessageDigest sha;
+
+        RunDigest() {
+            try {
+                sha = MessageDigest.getInstance("SHA-256");
+            } catch (NoSuchAlgorithmException e) {
+                throw new IllegalStateException(e);
+            }
+        }
+
+        void packet(long[] fields, String counters) {
+            ByteBuffer b = ByteBuffer.allocate(8 + fields.length * 8);
+            b.putLong(fields.length / FIELDS);
+            for (long v : fields) {
+                b.putLong(v);
+            }
+            sha.update(b.array());
+            byte[] c = counters.getBytes(StandardCharsets.UTF_8);
+            sha.update(ByteBuffer.allocate(4).putInt(c.length).array());
+            sha.update(c);
+        }
+
+        String hex() {
+            return HexFormat.of().formatHex(sha.digest());
+        }
+    }
+
+    /** The digest of a scenario's run, and how many events were held at most and how many packets released held ones. */
+    record Run(String digest, long heldSeen, long releasedIntoFront) {
+    }
+
+    /** Runs a scenario through the engine, digesting the output and the counters after every packet. */
+    static Run run(Scenario sc) {
         PacketStabilizer now = new PacketStabilizer(newCore());
-        ReferenceBufferedStabilizer ref = new ReferenceBufferedStabilizer(newCore());
         now.setChip(180, chip.getEventExtractor());
-        ref.setChip(180, chip.getEventExtractor());
-        EventPacket refOut = null;
-        // a packet is made once (65536 event objects): the engine under test gets one reused packet, or three in turn
+        Map<IMUSample, Integer> imuIds = imuIds(sc);
+        RunDigest digest = new RunDigest();
+        // a packet is made once (65536 event objects): the engine gets one reused packet, or three in turn
         EventPacket[] inputs = {newPacket(sc.legacy()), newPacket(sc.legacy()), newPacket(sc.legacy())};
-        EventPacket refInput = newPacket(sc.legacy());
         long heldSeen = 0;
         long releasedIntoFront = 0;
         for (int s = 0; s < sc.slices().size(); s++) {
             Slice sl = sc.slices().get(s);
-            String where = "seed " + sc.seed() + " slice " + s + " (" + (sc.legacy() ? "legacy" : "typed") + ", " + sc.offArray()
-                    + ", " + sl.policy() + ", reuse " + sc.reuseInput() + ")";
             now.setPolicies(sc.offArray(), sl.policy(), sc.bufferLimitUs());
-            ref.setPolicies(sc.offArray(), sl.policy(), sc.bufferLimitUs());
             if (sl.reset()) {
                 now.reset();
-                ref.reset();
             }
             if (sl.imuFirst() && !sc.legacy()) {
                 now.addImu(sl.imu());
-                ref.addImu(sl.imu());
             }
             int heldBefore = now.heldEvents();
-            EventPacket<? extends BasicEvent> inNow = fill(inputs[sc.reuseInput() ? 0 : s % 3], sl.events());
-            EventPacket<? extends BasicEvent> inRef = fill(refInput, sl.events());
-            final EventPacket[] refOutHolder = {refOut};
-            EventPacket<? extends BasicEvent> resNow = now.stabilize(inNow);
-            EventPacket<? extends BasicEvent> resRef = ref.stabilize(inRef, p -> {
-                if (refOutHolder[0] == null || refOutHolder[0].getClass() != p.getClass()) {
-                    refOutHolder[0] = p.constructNewPacket();
-                }
-                refOutHolder[0].clear();
-                return refOutHolder[0];
-            });
-            refOut = refOutHolder[0];
-            assertTrue(resNow == inNow, where + ": the packet comes back changed in place");
-            assertSameEvents(resRef, resNow, where);
+            EventPacket<? extends BasicEvent> in = fill(inputs[sc.reuseInput() ? 0 : s % 3], sl.events());
+            EventPacket<? extends BasicEvent> res = now.stabilize(in);
+            assertTrue(res == in, "seed " + sc.seed() + " slice " + s + ": the packet comes back changed in place");
+            long[] f = fields(res, imuIds);
             if (!sl.imuFirst() && !sc.legacy()) {
                 now.addImu(sl.imu());
-                ref.addImu(sl.imu());
             }
-            assertEquals(counters(ref), counters(now), where + ": counters");
+            digest.packet(f, counters(now));
             heldSeen = Math.max(heldSeen, now.heldEvents());
             if (heldBefore > 0 && now.heldEvents() < heldBefore + sl.events().size()) {
                 releasedIntoFront++;
             }
         }
-        return new long[] {heldSeen, releasedIntoFront};
+        return new Run(digest.hex(), heldSeen, releasedIntoFront);
+    }
+
+    static final String DIGESTS = "PacketStabilizerDifferentialTest.digests";
+
+    /** The committed digests, by scenario name. */
+    static Map<String, String> expectedDigests() throws IOException {
+        Map<String, String> out = new LinkedHashMap<>();
+        try (InputStream in = PacketStabilizerDifferentialTest.class.getResourceAsStream(DIGESTS)) {
+            assertNotNull(in, "test resource " + DIGESTS + " is missing");
+            for (String line : new String(in.readAllBytes(), StandardCharsets.UTF_8).split("\n")) {
+                line = line.strip();
+                if (line.isEmpty() || line.startsWith("#")) {
+                    continue;
+                }
+                String[] w = line.split("\\s+");
+                assertEquals(2, w.length, DIGESTS + ": not 'name digest': " + line);
+                out.put(w[0], w[1]);
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Compares the digests with the committed ones, naming the first scenario that differs; on a difference
+     * the digests of this run are written to the build directory, for a change of behaviour made on purpose.
+     */
+    static void assertDigests(Map<String, String> actual) throws IOException {
+        Map<String, String> expected = expectedDigests();
+        List<String> differ = new ArrayList<>();
+        for (Map.Entry<String, String> a : actual.entrySet()) {
+            if (!a.getValue().equals(expected.get(a.getKey()))) {
+                differ.add(a.getKey());
+            }
+        }
+        if (differ.isEmpty()) {
+            return;
+        }
+        Path out = Path.of(System.getProperty("steadicam.buildDir", "target"), DIGESTS);
+        StringBuilder b = new StringBuilder();
+        actual.forEach((k, v) -> b.append(k).append(' ').append(v).append('\n'));
+        Files.createDirectories(out.getParent());
+        Files.writeString(out, b);
+        String first = differ.get(0);
+        assertEquals(expected.get(first), actual.get(first), "scenario " + first + " differs from the committed digest (" + differ.size()
+                + " of " + actual.size() + " differ, the first: " + differ.subList(0, Math.min(8, differ.size()))
+                + "); this run's digests are in " + out);
     }
 
     @Test
-    void bufferInPlaceGivesTheReferenceOutputOnRandomizedPackets() {
+    void bufferInPlaceGivesTheReferenceOutputOnRandomizedPackets() throws IOException {
         int withHeld = 0;
         int withRelease = 0;
+        Map<String, String> digests = new LinkedHashMap<>();
         for (long seed = 1; seed <= 80; seed++) {
-            long[] r = runBoth(scenario(seed));
-            if (r[0] > 0) {
+            Run r = run(scenario(seed));
+            digests.put("seed-" + seed, r.digest());
+            if (r.heldSeen() > 0) {
                 withHeld++;
             }
-            if (r[1] > 0) {
+            if (r.releasedIntoFront() > 0) {
                 withRelease++;
             }
         }
+        assertDigests(digests);
         assertTrue(withHeld > 55, "events were held in most scenarios: " + withHeld);
         assertTrue(withRelease > 55, "held events were released in most scenarios: " + withRelease);
     }
 
     /** A stalled IMU and a long buffer limit: more than the cap waits, the oldest go on extrapolated. */
     @Test
-    void theCapReleasesTheOldestAsTheReferenceDoes() {
+    void theCapReleasesTheOldestAsTheReferenceDoes() throws IOException {
         Random rnd = new Random(5);
         List<Slice> slices = new ArrayList<>();
         int perSlice = 200_000;
@@ -338,9 +416,12 @@ class PacketStabilizerDifferentialTest {
             }
             slices.add(new Slice(ev, imu, true, false, LateEventPolicy.BUFFER));
         }
+        Map<String, String> digests = new LinkedHashMap<>();
         for (OutputMode mode : new OutputMode[] {OutputMode.FLAG, OutputMode.DROP}) {
-            long[] r = runBoth(new Scenario(5, false, mode, 100_000_000L, false, slices));
-            assertEquals(HoldBack.MAX_HELD_EVENTS, r[0], mode + ": the cap was reached");
+            Run r = run(new Scenario(5, false, mode, 100_000_000L, false, slices));
+            assertEquals(HoldBack.MAX_HELD_EVENTS, r.heldSeen(), mode + ": the cap was reached");
+            digests.put("cap-" + mode, r.digest());
         }
+        assertDigests(digests);
     }
 }
