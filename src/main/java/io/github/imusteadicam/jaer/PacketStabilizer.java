@@ -51,13 +51,6 @@ final class PacketStabilizer {
     /** The released held events: their index in the held store, and their warped pixel (or OFF_ARRAY). */
     private int[] releasedHeld = new int[1024];
     private int[] releasedHeldPx = new int[1024];
-    /** The piece of the transform {@link #buffered} warps with ({@link #warpInPiece}); null between pieces. */
-    private ConstantWarp walkPiece;
-    private long walkStartUs;
-    private long walkEndUs;
-    /** Events warped with {@link #walkPiece}, and how many of them fell off the array. */
-    private int walkN;
-    private int walkOff;
 
     private int sizeYm1;
     private EventExtractor2D extractor;
@@ -475,7 +468,11 @@ final class PacketStabilizer {
             front = h;
             eventsOut += h;
         }
-        walkPiece = null;
+        ConstantWarp piece = null;
+        long s0 = 0;
+        long s1 = 0;
+        int pieceN = 0;
+        int pieceOff = 0;
         ensureReleased(hc);
         for (int k = 0; k < hc; k++) {
             BasicEvent e = held.event(k);
@@ -487,8 +484,20 @@ final class PacketStabilizer {
             released++;
             int p = 0;
             if (warp) {
-                p = warpInPiece(t, e.x, ym1 - e.y);
+                if (piece == null || t < s0 || t >= s1) {
+                    if (piece != null) {
+                        stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                    }
+                    piece = stabilizer.selectPiece(t);
+                    s0 = piece.startUs();
+                    s1 = piece.endUs();
+                    pieceN = 0;
+                    pieceOff = 0;
+                }
+                pieceN++;
+                p = piece.map(e.x, ym1 - e.y);
                 if (p == ConstantWarp.OFF_ARRAY) {
+                    pieceOff++;
                     if (drop) {
                         offArrayDropped++;
                         continue;
@@ -524,8 +533,20 @@ final class PacketStabilizer {
                 }
                 released++;
                 if (warp) {
-                    int p = warpInPiece(t, e.x, ym1 - e.y);
+                    if (piece == null || t < s0 || t >= s1) {
+                        if (piece != null) {
+                            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+                        }
+                        piece = stabilizer.selectPiece(t);
+                        s0 = piece.startUs();
+                        s1 = piece.endUs();
+                        pieceN = 0;
+                        pieceOff = 0;
+                    }
+                    pieceN++;
+                    int p = piece.map(e.x, ym1 - e.y);
                     if (p == ConstantWarp.OFF_ARRAY) {
+                        pieceOff++;
                         if (drop) {
                             offArrayDropped++;
                             continue;
@@ -546,7 +567,9 @@ final class PacketStabilizer {
             }
             kept++;
         }
-        endPiece();
+        if (piece != null) {
+            stabilizer.countWarped(pieceN, pieceOff, OutputMode.FLAG);
+        }
         if (!warp) {
             passedThrough += released;
         }
@@ -557,35 +580,6 @@ final class PacketStabilizer {
         }
         held.endRehold();
         return in;
-    }
-
-    /**
-     * Warps core pixel (xPx, yPx; y down) of an event at timeUs with the piece of the transform that covers
-     * it, selecting a new piece when the walk leaves the current one: the packed pixel, or OFF_ARRAY.
-     */
-    private int warpInPiece(long timeUs, int xPx, int yPx) {
-        if (walkPiece == null || timeUs < walkStartUs || timeUs >= walkEndUs) {
-            endPiece();
-            walkPiece = stabilizer.selectPiece(timeUs);
-            walkStartUs = walkPiece.startUs();
-            walkEndUs = walkPiece.endUs();
-            walkN = 0;
-            walkOff = 0;
-        }
-        walkN++;
-        int p = walkPiece.map(xPx, yPx);
-        if (p == ConstantWarp.OFF_ARRAY) {
-            walkOff++;
-        }
-        return p;
-    }
-
-    /** Counts the events of the current piece in the core (as flagged: DROP is the buffered path's own) and leaves it. */
-    private void endPiece() {
-        if (walkPiece != null) {
-            stabilizer.countWarped(walkN, walkOff, OutputMode.FLAG);
-            walkPiece = null;
-        }
     }
 
     private void ensureReleased(int n) {
