@@ -468,6 +468,7 @@ final class PacketStabilizer {
             front = h;
             eventsOut += h;
         }
+        // the piece and its counts in locals, written out in both walks below: as fields (one shared method) they cost more
         ConstantWarp piece = null;
         long s0 = 0;
         long s1 = 0;
