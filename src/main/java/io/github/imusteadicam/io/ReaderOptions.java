@@ -22,10 +22,6 @@ public record ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean
         }
     }
 
-    public ReaderOptions(int chunkRecords, boolean lenientTimestamps, boolean salvage) {
-        this(chunkRecords, lenientTimestamps, salvage, false);
-    }
-
     public ReaderOptions(int chunkRecords, boolean lenientTimestamps) {
         this(chunkRecords, lenientTimestamps, false, false);
     }

@@ -55,37 +55,6 @@ public final class TimestampUnwrapper {
         return lastUs;
     }
 
-    /**
-     * Unwraps {@code rawUs[from, to)} into {@code outUs} as {@link #unwrap} one by one would, with the
-     * state in registers, and stops after the first jump. Returns the index after the last value
-     * unwrapped; {@link #jumped()} then tells whether that one was a jump.
-     */
-    public int unwrapRun(int[] rawUs, long[] outUs, int from, int to) {
-        int i = from;
-        if (i < to && !started) {
-            outUs[i] = unwrap(rawUs[i]);
-            i++;
-        }
-        int last = lastRaw;
-        long us = lastUs;
-        for (; i < to; i++) {
-            int raw = rawUs[i];
-            if (isJump(last, raw)) {
-                lastRaw = last;
-                lastUs = us;
-                outUs[i] = unwrap(raw); // records the jump
-                return i + 1;
-            }
-            us = step(us, last, raw);
-            last = raw;
-            outUs[i] = us;
-        }
-        lastRaw = last;
-        lastUs = us;
-        jumped = false;
-        return to;
-    }
-
     /** Whether the step from {@code fromRawUs} to {@code rawUs} goes back by more than the threshold. */
     boolean isJump(int fromRawUs, int rawUs) {
         return rawUs - fromRawUs < -jumpThresholdUs; // int arithmetic: a step across the overflow stays small

@@ -45,42 +45,6 @@ class TimestampUnwrapperTest {
     }
 
     @Test
-    void aRunUnwrapsAsOneByOneAndStopsAfterEachJump() {
-        // across the overflow, small steps back, and two jumps (a rewind of 5 s, then one of 1 s)
-        final int m = Integer.MIN_VALUE;
-        int[] raw = {Integer.MAX_VALUE - 20, Integer.MAX_VALUE - 5, m + 7, m + 3, m + 5_000_010, m + 10_000, m + 10_500,
-            m + 10_400, m + 11_000, m + 1_011_000, m + 11_100, m + 11_200};
-        TimestampUnwrapper one = new TimestampUnwrapper(100_000);
-        long[] expected = new long[raw.length];
-        boolean[] jump = new boolean[raw.length];
-        for (int i = 0; i < raw.length; i++) {
-            expected[i] = one.unwrap(raw[i]);
-            jump[i] = one.jumped();
-        }
-        TimestampUnwrapper run = new TimestampUnwrapper(100_000);
-        long[] out = new long[raw.length];
-        java.util.List<Integer> jumpsSeen = new java.util.ArrayList<>();
-        for (int k = 0; k < raw.length; ) {
-            k = run.unwrapRun(raw, out, k, raw.length);
-            if (run.jumped()) {
-                jumpsSeen.add(k - 1);
-            }
-        }
-        assertEquals(java.util.Arrays.toString(expected), java.util.Arrays.toString(out));
-        java.util.List<Integer> jumpsExpected = new java.util.ArrayList<>();
-        for (int i = 0; i < raw.length; i++) {
-            if (jump[i]) {
-                jumpsExpected.add(i);
-            }
-        }
-        assertEquals(java.util.List.of(5, 10), jumpsExpected, "the sequence has the two jumps it was made with");
-        assertEquals(jumpsExpected, jumpsSeen);
-        assertEquals(one.jumps(), run.jumps());
-        assertEquals(one.lastUs(), run.lastUs());
-        assertEquals(one.unwrap(m + 11_300), run.unwrap(m + 11_300), "the state after the run is the one-by-one state");
-    }
-
-    @Test
     void smallBackwardStepsAreNotJumps() {
         TimestampUnwrapper u = new TimestampUnwrapper(100_000);
         assertEquals(500_000, u.unwrap(500_000));
