@@ -147,11 +147,12 @@ public final class Aedat3Reader implements RecordingReader {
 
     /** One side of '#Sensor-Size: WxH': AEDAT 3.1 addresses hold 15 bits per coordinate. */
     private static int sensorSize(Path file, String digits, String line) throws RecordingFormatException {
-        if (digits.length() > 5 || Integer.parseInt(digits) > MAX_SENSOR_SIDE_PX) {
+        int side = digits.length() > 5 ? Integer.MAX_VALUE : Integer.parseInt(digits);
+        if (side > MAX_SENSOR_SIDE_PX) {
             throw new RecordingFormatException(file, 0, "implausible sensor size in the header line '"
                     + ChannelInput.abbreviate(line) + "' (at most " + MAX_SENSOR_SIDE_PX + " px a side)");
         }
-        return Integer.parseInt(digits);
+        return side;
     }
 
     public static Aedat3Reader open(Path file) throws IOException {
